@@ -1,0 +1,1 @@
+//! projectile-widget
