@@ -1,1 +1,93 @@
-fn main() {}
+//! Project automation for `projectile-widget`, run as `cargo xtask <command>`.
+//!
+//! Only the standard library is used; external tools (cargo, rustup,
+//! wasm-bindgen, wasm-opt, gzip, apt-get, npm, node) are run as subprocesses.
+
+mod bench;
+mod dist;
+mod serve;
+mod test;
+mod tools;
+mod util;
+
+use std::process::ExitCode;
+
+use util::Result;
+
+const USAGE: &str = "\
+Usage: cargo xtask <command> [options]
+
+Commands:
+  dist                      Build the wasm package and assemble dist/ from www/
+  serve [--port N] [--no-build]
+                            Build dist/ (unless --no-build) and serve it on
+                            http://127.0.0.1:N/ (default port 8000)
+  test [--quick]            fmt, clippy (native + wasm32), native tests, browser
+                            tests and end-to-end tests; --quick stops after the
+                            native tests
+  bench                     cargo bench, then tests/e2e/bench.mjs if present
+  figures                   cargo run --release --example figures -- docs/figures
+  help                      Show this message
+";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("xtask: error: {err}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(args: &[String]) -> Result<()> {
+    let Some((command, rest)) = args.split_first() else {
+        print!("{USAGE}");
+        return Err("no command given".into());
+    };
+    match command.as_str() {
+        "dist" => {
+            no_extra_args(rest)?;
+            dist::dist()
+        }
+        "serve" => serve::cli(rest),
+        "test" => test::cli(rest),
+        "bench" => {
+            no_extra_args(rest)?;
+            bench::bench()
+        }
+        "figures" => {
+            no_extra_args(rest)?;
+            figures()
+        }
+        "help" | "--help" | "-h" => {
+            print!("{USAGE}");
+            Ok(())
+        }
+        other => {
+            eprint!("{USAGE}");
+            Err(format!("unknown command `{other}`").into())
+        }
+    }
+}
+
+fn no_extra_args(rest: &[String]) -> Result<()> {
+    match rest.first() {
+        None => Ok(()),
+        Some(arg) => Err(format!("unexpected argument `{arg}`").into()),
+    }
+}
+
+fn figures() -> Result<()> {
+    let mut cmd = util::cargo();
+    cmd.args([
+        "run",
+        "--release",
+        "--example",
+        "figures",
+        "--",
+        "docs/figures",
+    ]);
+    util::run(&mut cmd)
+}

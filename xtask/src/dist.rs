@@ -1,0 +1,184 @@
+//! `cargo xtask dist`: build the wasm package and assemble `dist/`.
+
+use std::fs;
+use std::io;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+use crate::tools::{self, WASM_TARGET};
+use crate::util::{self, Result};
+
+const CRATE: &str = "projectile-widget";
+const WASM_FILE: &str = "projectile_widget.wasm";
+const WASM_OPT_FEATURES: &[&str] = &[
+    "--enable-bulk-memory",
+    "--enable-nontrapping-float-to-int",
+    "--enable-sign-ext",
+    "--enable-mutable-globals",
+];
+
+/// The `dist/` directory in the workspace root.
+pub fn dist_dir() -> PathBuf {
+    util::root().join("dist")
+}
+
+/// The static page sources: `www/`, or `$XTASK_WWW_DIR` if set (handy for
+/// trying the pipeline with a throwaway page).
+fn www_dir() -> PathBuf {
+    std::env::var_os("XTASK_WWW_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| util::root().join("www"))
+}
+
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| util::root().join("target"))
+}
+
+/// Builds everything into `dist/` and prints the file sizes.
+pub fn dist() -> Result<()> {
+    tools::ensure_wasm_target()?;
+    tools::ensure_wasm_bindgen_cli()?;
+
+    util::run(util::cargo().args([
+        "build",
+        "--release",
+        "--lib",
+        "--target",
+        WASM_TARGET,
+        "-p",
+        CRATE,
+    ]))?;
+
+    let dist = dist_dir();
+    if dist.exists() {
+        fs::remove_dir_all(&dist).map_err(|e| format!("cannot clear {}: {e}", dist.display()))?;
+    }
+    let pkg = dist.join("pkg");
+    fs::create_dir_all(&pkg)?;
+
+    let wasm = target_dir()
+        .join(WASM_TARGET)
+        .join("release")
+        .join(WASM_FILE);
+    util::run(
+        Command::new("wasm-bindgen")
+            .args(["--target", "web", "--no-typescript", "--out-dir"])
+            .arg(&pkg)
+            .arg(&wasm),
+    )?;
+
+    optimize(&pkg.join("projectile_widget_bg.wasm"))?;
+
+    let www = www_dir();
+    if www.is_dir() {
+        copy_dir(&www, &dist).map_err(|e| format!("copying {}: {e}", www.display()))?;
+    } else {
+        println!(
+            "note: {} does not exist; dist/ holds only pkg/",
+            www.display()
+        );
+    }
+
+    print_sizes(&dist)?;
+    println!("dist ready: {}", dist.display());
+    Ok(())
+}
+
+/// Runs `wasm-opt -Oz` in place if wasm-opt is available. A wasm-opt failure
+/// keeps the unoptimised file and prints a warning.
+fn optimize(wasm: &Path) -> Result<()> {
+    if !tools::wasm_opt_available() {
+        return Ok(());
+    }
+    let tmp = wasm.with_extension("opt.wasm");
+    let mut cmd = Command::new("wasm-opt");
+    cmd.arg("-Oz")
+        .args(WASM_OPT_FEATURES)
+        .arg(wasm)
+        .arg("-o")
+        .arg(&tmp);
+    match util::run(&mut cmd) {
+        Ok(()) => fs::rename(&tmp, wasm)?,
+        Err(err) => {
+            let _ = fs::remove_file(&tmp);
+            println!("warning: {err}; keeping the unoptimised wasm");
+        }
+    }
+    Ok(())
+}
+
+/// Recursively copies the contents of `from` into `to`.
+fn copy_dir(from: &Path, to: &Path) -> io::Result<()> {
+    fs::create_dir_all(to)?;
+    for entry in fs::read_dir(from)? {
+        let entry = entry?;
+        let dest = to.join(entry.file_name());
+        if entry.file_type()?.is_dir() {
+            copy_dir(&entry.path(), &dest)?;
+        } else {
+            fs::copy(entry.path(), &dest)?;
+        }
+    }
+    Ok(())
+}
+
+/// All files below `dir`, sorted.
+fn files(dir: &Path) -> io::Result<Vec<PathBuf>> {
+    let mut out = Vec::new();
+    for entry in fs::read_dir(dir)? {
+        let path = entry?.path();
+        if path.is_dir() {
+            out.extend(files(&path)?);
+        } else {
+            out.push(path);
+        }
+    }
+    out.sort();
+    Ok(out)
+}
+
+/// Size of `gzip -9 -c path`, or `None` if gzip is unavailable.
+fn gzip_size(path: &Path) -> Option<u64> {
+    let out = Command::new("gzip")
+        .args(["-9", "-c"])
+        .arg(path)
+        .stderr(Stdio::null())
+        .output()
+        .ok()?;
+    out.status.success().then_some(out.stdout.len() as u64)
+}
+
+fn print_sizes(dist: &Path) -> Result<()> {
+    const SIZED: &[&str] = &["html", "css", "js", "mjs", "wasm"];
+    println!("\n{:<40} {:>10} {:>10}", "file", "bytes", "gzip -9");
+    let (mut raw_total, mut gz_total, mut gz_known) = (0, 0, true);
+    for path in files(dist)? {
+        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+        if !SIZED.contains(&ext) {
+            continue;
+        }
+        let raw = fs::metadata(&path)?.len();
+        let gz = gzip_size(&path);
+        raw_total += raw;
+        match gz {
+            Some(n) => gz_total += n,
+            None => gz_known = false,
+        }
+        let name = path.strip_prefix(dist).unwrap_or(&path).display();
+        println!("{:<40} {:>10} {:>10}", name.to_string(), raw, fmt_opt(gz));
+    }
+    let gz_total = gz_known.then_some(gz_total);
+    println!(
+        "{:<40} {:>10} {:>10}\n",
+        "total",
+        raw_total,
+        fmt_opt(gz_total)
+    );
+    Ok(())
+}
+
+fn fmt_opt(n: Option<u64>) -> String {
+    n.map_or_else(|| "n/a".to_owned(), |n| n.to_string())
+}

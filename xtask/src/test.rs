@@ -1,0 +1,161 @@
+//! `cargo xtask test [--quick]`: the full check pipeline, stopping at the
+//! first failing step.
+
+use std::path::PathBuf;
+use std::process::Command;
+use std::time::Instant;
+
+use crate::tools::{self, WASM_TARGET};
+use crate::util::{self, Result};
+use crate::{dist, serve};
+
+struct Step {
+    name: &'static str,
+    run: fn() -> Result<()>,
+}
+
+const QUICK_STEPS: &[Step] = &[
+    Step {
+        name: "rustfmt",
+        run: fmt,
+    },
+    Step {
+        name: "clippy (native)",
+        run: clippy_native,
+    },
+    Step {
+        name: "clippy (wasm32)",
+        run: clippy_wasm,
+    },
+    Step {
+        name: "native tests",
+        run: native_tests,
+    },
+];
+
+const BROWSER_STEPS: &[Step] = &[
+    Step {
+        name: "browser tests (wasm32, headless chromium)",
+        run: browser_tests,
+    },
+    Step {
+        name: "end-to-end tests (tests/e2e)",
+        run: e2e_tests,
+    },
+];
+
+pub fn cli(args: &[String]) -> Result<()> {
+    let mut quick = false;
+    for arg in args {
+        match arg.as_str() {
+            "--quick" => quick = true,
+            other => return Err(format!("unexpected argument `{other}`").into()),
+        }
+    }
+    let steps: Vec<&Step> = if quick {
+        QUICK_STEPS.iter().collect()
+    } else {
+        QUICK_STEPS.iter().chain(BROWSER_STEPS).collect()
+    };
+
+    let started = Instant::now();
+    let total = steps.len();
+    for (i, step) in steps.iter().enumerate() {
+        println!("\n==== [{}/{total}] {} ====", i + 1, step.name);
+        let t = Instant::now();
+        if let Err(err) = (step.run)() {
+            println!(
+                "\n==== FAILED at step {}/{total} ({}): {err} ====",
+                i + 1,
+                step.name
+            );
+            return Err(format!("step `{}` failed", step.name).into());
+        }
+        println!("---- {} ok ({:.1}s)", step.name, t.elapsed().as_secs_f64());
+    }
+    println!(
+        "\n==== all {total} steps passed{} ({:.1}s) ====",
+        if quick { " (quick)" } else { "" },
+        started.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+fn fmt() -> Result<()> {
+    util::run(util::cargo().args(["fmt", "--all", "--check"]))
+}
+
+fn clippy_native() -> Result<()> {
+    util::run(util::cargo().args([
+        "clippy",
+        "--workspace",
+        "--all-targets",
+        "--",
+        "-D",
+        "warnings",
+    ]))
+}
+
+fn clippy_wasm() -> Result<()> {
+    tools::ensure_wasm_target()?;
+    util::run(util::cargo().args([
+        "clippy",
+        "-p",
+        "projectile-widget",
+        "--all-targets",
+        "--target",
+        WASM_TARGET,
+        "--",
+        "-D",
+        "warnings",
+    ]))
+}
+
+fn native_tests() -> Result<()> {
+    util::run(util::cargo().args(["test", "--workspace"]))
+}
+
+fn browser_tests() -> Result<()> {
+    tools::ensure_wasm_target()?;
+    tools::ensure_wasm_bindgen_cli()?; // provides wasm-bindgen-test-runner
+    let browser = tools::ensure_chromium()?;
+    let mut cmd = util::cargo();
+    cmd.args(["test", "-p", "projectile-widget", "--target", WASM_TARGET])
+        .env("CHROMEDRIVER", &browser.chromedriver);
+    let webdriver_json = util::root().join("webdriver.json");
+    if webdriver_json.is_file() {
+        cmd.env("WASM_BINDGEN_TEST_WEBDRIVER_JSON", webdriver_json);
+    }
+    util::run(&mut cmd)
+}
+
+fn e2e_dir() -> PathBuf {
+    util::root().join("tests/e2e")
+}
+
+fn e2e_tests() -> Result<()> {
+    let dir = e2e_dir();
+    if !dir.join("package.json").is_file() {
+        println!("note: tests/e2e/package.json does not exist yet; skipping end-to-end tests");
+        return Ok(());
+    }
+    let mut cmd = Command::new("node");
+    cmd.args(["--test", "tests/e2e/"]);
+    run_node_against_dist(cmd)
+}
+
+/// Builds `dist/`, serves it on a free port from a background thread,
+/// prepares `tests/e2e/node_modules` and chromium, then runs `node` with
+/// `BASE_URL` and `CHROMIUM` set. The server stops when xtask exits.
+pub fn run_node_against_dist(mut node: Command) -> Result<()> {
+    let browser = tools::ensure_chromium()?;
+    tools::ensure_node_modules(&e2e_dir())?;
+    dist::dist()?;
+    let (addr, _handle) = serve::spawn(dist::dist_dir(), 0)?;
+    let base_url = format!("http://{addr}/");
+    println!("Serving dist/ at {base_url} for the node scripts");
+    node.current_dir(util::root())
+        .env("BASE_URL", &base_url)
+        .env("CHROMIUM", &browser.chromium);
+    util::run(&mut node)
+}
