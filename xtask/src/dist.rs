@@ -93,13 +93,23 @@ fn optimize(wasm: &Path) -> Result<()> {
         return Ok(());
     }
     let tmp = wasm.with_extension("opt.wasm");
-    let mut cmd = Command::new("wasm-opt");
-    cmd.arg("-Oz")
-        .args(WASM_OPT_FEATURES)
-        .arg(wasm)
-        .arg("-o")
-        .arg(&tmp);
-    match util::run(&mut cmd) {
+    let wasm_opt = |extra: &[&str]| {
+        let mut cmd = Command::new("wasm-opt");
+        cmd.arg("-Oz")
+            .args(WASM_OPT_FEATURES)
+            .args(extra)
+            .arg(wasm)
+            .arg("-o")
+            .arg(&tmp);
+        util::run(&mut cmd)
+    };
+    // Newer rustc may emit reference types / multi-value; retry with those
+    // enabled before giving up.
+    let result = wasm_opt(&[]).or_else(|_| {
+        println!("wasm-opt failed; retrying with reference types and multi-value enabled");
+        wasm_opt(&["--enable-reference-types", "--enable-multivalue"])
+    });
+    match result {
         Ok(()) => fs::rename(&tmp, wasm)?,
         Err(err) => {
             let _ = fs::remove_file(&tmp);
