@@ -1,0 +1,206 @@
+// Controls: keyboard operation, invalid input, presets, reset, overlays.
+import { after, before, test } from "node:test";
+import assert from "node:assert/strict";
+import { allReadouts, gotoReady, openPage, queryOf, readout, setup } from "./lib.mjs";
+
+let env;
+before(async () => {
+  env = await setup();
+});
+after(async () => {
+  await env?.close();
+});
+
+test("keyboard: ArrowRight on the theta0 slider changes field, readouts and URL", async () => {
+  const s = await openPage(env);
+  try {
+    await gotoReady(env, s.page);
+    const before = await allReadouts(s.page);
+    await s.page.focus("input[type=range][name=theta0]");
+    for (let i = 0; i < 4; i++) await s.page.keyboard.press("ArrowRight");
+    const field = await s.page.inputValue("input[type=number][name=theta0]");
+    assert.ok(Number(field) > 45, `theta0 field ${field}`);
+    await s.page.waitForFunction((v) => new URLSearchParams(location.search).get("theta0") === v, field);
+    const after = await allReadouts(s.page);
+    assert.notEqual(after["asymptote.analytic"], before["asymptote.analytic"]);
+    assert.notEqual(after["apex.exact.y"], before["apex.exact.y"]);
+    const vt = await s.page.getAttribute("input[type=range][name=theta0]", "aria-valuetext");
+    assert.ok(vt.includes(field), `aria-valuetext ${vt}`);
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});
+
+test("keyboard: Tab reaches every control, with a visible focus ring", async () => {
+  const s = await openPage(env);
+  try {
+    await gotoReady(env, s.page);
+    const controls = await s.page.$$eval("#controls input, #controls button", (els) => els.length);
+    const seen = new Set();
+    for (let i = 0; i < controls + 10; i++) {
+      await s.page.keyboard.press("Tab");
+      const info = await s.page.evaluate(() => {
+        const el = document.activeElement;
+        const cs = getComputedStyle(el);
+        return { id: el.id || `${el.tagName}:${el.getAttribute("name") || el.textContent}`, inControls: !!el.closest("#controls"), outline: cs.outlineStyle, width: parseFloat(cs.outlineWidth) };
+      });
+      if (info.inControls) {
+        seen.add(info.id);
+        assert.ok(info.outline !== "none" && info.width >= 2, `focus ring on ${info.id}: ${JSON.stringify(info)}`);
+      }
+    }
+    assert.equal(seen.size, controls);
+    // a preset from the keyboard
+    await s.page.focus('[data-preset="badminton"]');
+    await s.page.keyboard.press("Enter");
+    assert.equal(await s.page.inputValue("input[type=number][name=k]"), "0.022");
+    assert.equal(await s.page.getAttribute('[data-preset="badminton"]', "aria-pressed"), "true");
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});
+
+const BAD = ["-5", "0", "1e400", "", "abc", "301"];
+test(`bad number input (${BAD.map((b) => JSON.stringify(b)).join(", ")}) shows an alert and keeps the readouts`, async () => {
+  const s = await openPage(env);
+  try {
+    await gotoReady(env, s.page);
+    const before = await allReadouts(s.page);
+    const field = s.page.locator("input[type=number][name=v0]");
+    const alert = s.page.locator('#v0-error[role="alert"]');
+    for (const bad of BAD) {
+      if (bad === "abc") {
+        await field.fill("");
+        await field.focus();
+        await s.page.keyboard.type("abc");
+      } else {
+        await field.fill(bad);
+      }
+      await s.page.waitForTimeout(60); // give a frame the chance to (wrongly) redraw
+      assert.equal(await alert.isVisible(), true, `alert for ${JSON.stringify(bad)}`);
+      const text = await alert.textContent();
+      assert.ok(text.includes("v0") && text.includes("1") && text.includes("300"), `message for ${JSON.stringify(bad)}: ${text}`);
+      assert.equal(await field.getAttribute("aria-invalid"), "true");
+      assert.deepEqual(await allReadouts(s.page), before, `readouts kept after ${JSON.stringify(bad)}`);
+      assert.equal(await s.page.inputValue("input[type=range][name=v0]"), "120");
+      const body = await s.page.innerText("main");
+      assert.ok(!/NaN|Infinity|undefined/.test(body), `no NaN after ${JSON.stringify(bad)}`);
+    }
+    await s.page.waitForTimeout(300);
+    assert.equal((await queryOf(s.page)).v0, "120", "URL keeps the last valid v0");
+    // a valid value clears the alert and recomputes
+    await field.fill("80");
+    await s.page.waitForFunction(() => document.querySelector('[data-readout="asymptote.analytic"]').textContent !== "293.9");
+    assert.equal(await alert.isVisible(), false);
+    assert.equal(await field.getAttribute("aria-invalid"), null);
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});
+
+test("other parameters validate too and name themselves", async () => {
+  const s = await openPage(env);
+  try {
+    await gotoReady(env, s.page);
+    for (const [name, bad] of [["theta0", "95"], ["k", "1e9"], ["g", "-1"]]) {
+      await s.page.fill(`input[type=number][name=${name}]`, bad);
+      const text = await s.page.locator(`#${name}-error`).textContent();
+      assert.ok(text.includes(name), text);
+    }
+    assert.ok((await readout(s.page, "asymptote.analytic")).includes("293.9"));
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});
+
+test("k slider is logarithmic; field and terminal speed follow it", async () => {
+  const s = await openPage(env);
+  try {
+    await gotoReady(env, s.page);
+    await s.page.focus("input[type=range][name=k]");
+    await s.page.keyboard.press("End");
+    assert.equal(await s.page.inputValue("input[type=number][name=k]"), "0.1");
+    await s.page.keyboard.press("Home");
+    assert.equal(await s.page.inputValue("input[type=number][name=k]"), "0.00001");
+    assert.equal(await s.page.textContent('[data-readout="vterm"]'), "316.2");
+    await s.page.fill("input[type=number][name=k]", "0.01");
+    assert.equal(await s.page.inputValue("input[type=range][name=k]"), "-2");
+    assert.equal(await s.page.textContent('[data-readout="vterm"]'), "10.0");
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});
+
+test("presets, gravity presets, overlays and reset", async () => {
+  const s = await openPage(env);
+  try {
+    await gotoReady(env, s.page);
+    await s.page.click('[data-preset="tennis"]');
+    await s.page.click('[data-gravity="mars"]');
+    assert.equal(await s.page.inputValue("input[type=number][name=k]"), "0.002");
+    assert.equal(await s.page.inputValue("input[type=number][name=v0]"), "70");
+    assert.equal(await s.page.inputValue("input[type=number][name=g]"), "3.71");
+    await s.page.waitForFunction(() => document.querySelector('[data-readout="asymptote.analytic"]').textContent !== "293.9");
+    await s.page.check("input[type=checkbox][name=vacuum]");
+    await s.page.check("input[type=checkbox][name=compare]");
+    await s.page.waitForFunction(() => /vacuum/.test(document.querySelector('[data-desc="trajectory"]').textContent));
+    await s.page.click("#reset");
+    for (const [name, value] of Object.entries({ v0: "120", theta0: "45", k: "0.000625", g: "9.81" })) {
+      assert.equal(await s.page.inputValue(`input[type=number][name=${name}]`), value, name);
+    }
+    assert.equal(await s.page.isChecked("input[type=checkbox][name=vacuum]"), false);
+    await s.page.waitForFunction(() => document.querySelector('[data-readout="asymptote.analytic"]').textContent === "293.9");
+    assert.equal(await s.page.getAttribute('[data-preset="baseball"]', "aria-pressed"), "true");
+    assert.equal(await s.page.getAttribute('[data-gravity="earth"]', "aria-pressed"), "true");
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});
+
+test("working panel lists the coefficients of formula (11)", async () => {
+  const s = await openPage(env);
+  try {
+    await gotoReady(env, s.page);
+    await s.page.click("#working summary");
+    const r = await allReadouts(s.page);
+    const keys = ["alpha1", "alpha2", "theta1", "beta0", "beta1", "beta2", "b1", "b2", "b3", "b4",
+      "d0", "d1", "d2", "A1", "A2", "A3", "B1", "B2", "B3"];
+    for (const k of keys) assert.match(r[`working.${k}`] || "", /\d/, `working.${k} = ${r[`working.${k}`]}`);
+    assert.equal(r["working.theta1"], "-67.50");
+    assert.ok(await s.page.locator('[data-readout="working.alpha1"]').isVisible());
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});
+
+test("slider drags are coalesced into animation frames", async () => {
+  const s = await openPage(env);
+  try {
+    await gotoReady(env, s.page);
+    const seen = await s.page.evaluate(async () => {
+      const out = () => document.querySelector('[data-readout="asymptote.analytic"]').textContent;
+      const slider = document.querySelector("input[type=range][name=v0]");
+      const initial = out();
+      for (let v = 100; v < 150; v++) {
+        slider.value = String(v);
+        slider.dispatchEvent(new Event("input", { bubbles: true }));
+      }
+      const afterEvents = out();
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      return { initial, afterEvents, afterFrames: out() };
+    });
+    assert.equal(seen.afterEvents, seen.initial, "nothing recomputed inside the input handlers");
+    assert.notEqual(seen.afterFrames, seen.initial, "recomputed in the next frame");
+    assert.equal(await s.page.inputValue("input[type=number][name=v0]"), "149");
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});

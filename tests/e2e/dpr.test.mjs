@@ -1,0 +1,60 @@
+// Sharp canvases: backing store = round(CSS size × devicePixelRatio), kept up to date on resize.
+import { after, before, test } from "node:test";
+import assert from "node:assert/strict";
+import { canvasInfo, gotoReady, openPage, setup } from "./lib.mjs";
+
+let env;
+before(async () => {
+  env = await setup();
+});
+after(async () => {
+  await env?.close();
+});
+
+async function waitForBackingStores(page, dpr) {
+  await page.waitForFunction((d) => Array.from(document.querySelectorAll("canvas[data-chart]")).every((c) => {
+    const r = c.getBoundingClientRect();
+    return c.width === Math.round(r.width * d) && c.height === Math.round(r.height * d);
+  }), dpr, { timeout: 5000 });
+}
+
+function assertBacking(info, dpr) {
+  assert.equal(info.length, 4);
+  for (const c of info) {
+    assert.ok(Math.abs(c.width - c.cssWidth * dpr) <= 0.5, `${c.chart} width ${c.width} vs ${c.cssWidth}×${dpr}`);
+    assert.ok(Math.abs(c.height - c.cssHeight * dpr) <= 0.5, `${c.chart} height ${c.height} vs ${c.cssHeight}×${dpr}`);
+    assert.ok(c.colours > 1, `${c.chart} drawn`);
+  }
+}
+
+test("deviceScaleFactor 2: every canvas backing store is 2× its CSS size", async () => {
+  const s = await openPage(env, { deviceScaleFactor: 2 });
+  try {
+    await gotoReady(env, s.page);
+    await waitForBackingStores(s.page, 2);
+    assertBacking(await canvasInfo(s.page), 2);
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});
+
+test("resizing the viewport resizes the backing stores (360 px and back)", async () => {
+  const s = await openPage(env, { deviceScaleFactor: 1.5 });
+  try {
+    await gotoReady(env, s.page);
+    await waitForBackingStores(s.page, 1.5);
+    const wide = await canvasInfo(s.page);
+    await s.page.setViewportSize({ width: 360, height: 740 });
+    await waitForBackingStores(s.page, 1.5);
+    const narrow = await canvasInfo(s.page);
+    assertBacking(narrow, 1.5);
+    assert.notEqual(narrow[0].width, wide[0].width);
+    await s.page.setViewportSize({ width: 1280, height: 900 });
+    await waitForBackingStores(s.page, 1.5);
+    assertBacking(await canvasInfo(s.page), 1.5);
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});

@@ -1,0 +1,126 @@
+// URL state: query parameters set the initial state, hostile values are ignored, the URL follows the state.
+import { after, before, test } from "node:test";
+import assert from "node:assert/strict";
+import { gotoReady, openPage, queryOf, readout, setup } from "./lib.mjs";
+
+let env;
+before(async () => {
+  env = await setup();
+});
+after(async () => {
+  await env?.close();
+});
+
+test("?v0=55&theta0=30&k=0.000625 sets the fields and sliders", async () => {
+  const s = await openPage(env);
+  try {
+    await gotoReady(env, s.page, "?v0=55&theta0=30&k=0.000625");
+    assert.equal(await s.page.inputValue("input[type=number][name=v0]"), "55");
+    assert.equal(await s.page.inputValue("input[type=number][name=theta0]"), "30");
+    assert.equal(await s.page.inputValue("input[type=number][name=k]"), "0.000625");
+    assert.equal(await s.page.inputValue("input[type=number][name=g]"), "9.81");
+    assert.equal(await s.page.inputValue("input[type=range][name=v0]"), "55");
+    assert.equal(await s.page.inputValue("input[type=range][name=theta0]"), "30");
+    assert.notEqual(await readout(s.page, "asymptote.analytic"), "293.9");
+    assert.equal(await s.page.locator("#app-alert").isVisible(), false, "no alert for valid parameters");
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});
+
+test("vacuum, compare and embed flags are read from the URL", async () => {
+  const s = await openPage(env);
+  try {
+    await gotoReady(env, s.page, "?vacuum=1&compare=true&embed=1&g=1.62");
+    assert.equal(await s.page.isChecked("input[type=checkbox][name=vacuum]"), true);
+    assert.equal(await s.page.isChecked("input[type=checkbox][name=compare]"), true);
+    assert.equal(await s.page.locator("h1").isVisible(), false, "embed hides the header");
+    assert.equal(await s.page.getAttribute('[data-gravity="moon"]', "aria-pressed"), "true");
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});
+
+test("hostile URL parameters: no dialog, no injected element, alert lists them, defaults used", async () => {
+  const s = await openPage(env);
+  try {
+    const hostile = "?" + new URLSearchParams({
+      theta0: "<img src=x onerror=alert(1)>",
+      k: "1e9",
+      g: "NaN",
+      v0: "\"><script>alert(2)</script>",
+      vacuum: "<b>1</b>",
+    }).toString();
+    await gotoReady(env, s.page, hostile);
+    await s.page.waitForTimeout(300);
+    const injected = await s.page.evaluate(() => ({
+      img: document.querySelectorAll("img").length,
+      scripts: Array.from(document.scripts).filter((sc) => !sc.src).length,
+      bold: document.querySelectorAll("main b").length,
+      bodyHtmlHasPayload: document.body.innerHTML.includes("onerror"),
+    }));
+    assert.deepEqual(injected, { img: 0, scripts: 0, bold: 0, bodyHtmlHasPayload: false });
+    const alert = s.page.locator('#app-alert[role="alert"]');
+    assert.equal(await alert.isVisible(), true);
+    const text = await alert.textContent();
+    for (const name of ["theta0", "k", "g", "v0", "vacuum"]) assert.ok(text.includes(name), `alert names ${name}: ${text}`);
+    for (const [name, value] of Object.entries({ v0: "120", theta0: "45", k: "0.000625", g: "9.81" })) {
+      assert.equal(await s.page.inputValue(`input[type=number][name=${name}]`), value, name);
+    }
+    assert.ok((await readout(s.page, "asymptote.analytic")).includes("293.9"));
+    // the address bar is cleaned to the state actually used
+    await s.page.waitForFunction(() => !location.search.includes("img") && !location.search.includes("NaN"));
+    const q = await queryOf(s.page);
+    assert.equal(q.theta0, "45");
+    assert.equal(q.k, "0.000625");
+    assert.equal(q.g, "9.81");
+    // dismiss works from the keyboard
+    await alert.getByRole("button", { name: "Dismiss" }).focus();
+    await s.page.keyboard.press("Enter");
+    assert.equal(await alert.isVisible(), false);
+    assert.deepEqual(s.problems.dialogs, []);
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});
+
+test("out-of-domain values fall back individually", async () => {
+  const s = await openPage(env);
+  try {
+    await gotoReady(env, s.page, "?v0=0&theta0=90&k=-1&g=1e400&vacuum=1");
+    const text = await s.page.locator("#app-alert").textContent();
+    for (const name of ["v0", "theta0", "k", "g"]) assert.ok(text.includes(name), text);
+    assert.ok(!text.includes("vacuum"), "valid flag not listed");
+    assert.equal(await s.page.isChecked("input[type=checkbox][name=vacuum]"), true);
+    assert.equal(await s.page.inputValue("input[type=number][name=v0]"), "120");
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});
+
+test("URL follows the state via replaceState", async () => {
+  const s = await openPage(env);
+  try {
+    await gotoReady(env, s.page, "?v0=55");
+    const before = await s.page.evaluate(() => history.length);
+    await s.page.click('[data-preset="tennis"]');
+    await s.page.check("input[type=checkbox][name=compare]");
+    await s.page.waitForFunction(() => new URLSearchParams(location.search).get("compare") === "1");
+    const q = await queryOf(s.page);
+    assert.equal(q.v0, "70");
+    assert.equal(q.k, "0.002");
+    assert.equal(await s.page.evaluate(() => history.length), before, "no new history entries");
+    // reloading reproduces the state
+    await s.page.reload();
+    await s.page.waitForSelector('html[data-app="ready"]');
+    assert.equal(await s.page.inputValue("input[type=number][name=v0]"), "70");
+    assert.equal(await s.page.isChecked("input[type=checkbox][name=compare]"), true);
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});
