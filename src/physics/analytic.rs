@@ -1,0 +1,414 @@
+//! The paper's analytic trajectory: sections 3-5, formulas (4)-(11).
+//!
+//! # The approximations of f
+//!
+//! ```text
+//! f2(theta) = alpha1 tan(theta) + alpha2 tan^2(theta)   theta >= 0               (4)
+//!           = alpha1 tan(theta) - alpha2 tan^2(theta)   theta <= 0
+//! alpha1 = 2 ln tan(theta0/2 + pi/4) / tan(theta0)                               (5)
+//! alpha2 = 1/sin(theta0) - ln tan(theta0/2 + pi/4) / tan^2(theta0)
+//! f3(theta) = beta0 + beta1 tan(theta) - beta2 tan^2(theta)   theta <= theta1,  theta1 = -theta0/2 - pi/4
+//! beta2 = ((f(theta1) + f(89 deg)) cos(theta1) - 2 (tan(theta1) + tan(89 deg)))
+//!         / ((tan(theta1) + tan(89 deg))^2 cos(theta1))                          (9)
+//! beta1 = 2 (1 + beta2 sin(theta1)) / cos(theta1)
+//! beta0 = f(theta1) - beta1 tan(theta1) + beta2 tan^2(theta1)
+//! ```
+//!
+//! (5) and (9) were re-derived from f2(theta0) = f(theta0), f2'(theta0) = f'(theta0)
+//! and f3(theta1) = f(theta1), f3'(theta1) = f'(theta1), f3(-89 deg) = f(-89 deg)
+//! with f' = 2/cos^3: they are printed correctly.
+//!
+//! # The quadratures in closed form
+//!
+//! With u = tan(theta) and `C = 1/(k V0^2 cos^2 theta0) + f(theta0)` (see [`super::drag`]),
+//! `V^2 = 1/(k cos^2(theta) (C - f))`, and the quadratures (3) become
+//!
+//! ```text
+//! x = -(1/(g k)) int_{u0}^{u} du / (C - f),   y = -(1/(g k)) int u du / (C - f),
+//! t = -(1/(g sqrt k)) int du / sqrt(C - f).
+//! ```
+//!
+//! Replacing f by f2 or f3 makes `C - f` a quadratic in u:
+//!
+//! ```text
+//! [0, theta0]:       C - f2 = -alpha1 q1,  q1 = b2 u^2 + u - b1,  Delta1 = 4ac - b^2 = b3^2 = -1 - 4 b1 b2
+//! [theta1, 0]:       C - f2 =  alpha1 q2,  q2 = b2 u^2 - u + b1,  Delta2 = b4^2 = 4 b1 b2 - 1
+//! (-pi/2, theta1]:   C - f3 =  beta1  q3,  q3 = d1 u^2 - u + d0,  Delta3 = d2^2 = 4 d0 d1 - 1
+//! b1 = C/alpha1, b2 = alpha2/alpha1, d0 = (C - beta0)/beta1, d1 = beta2/beta1.
+//! ```
+//!
+//! The integrals of 1/q, u/q and 1/sqrt(+-q) are evaluated by [`super::quadratic`] in real
+//! form, so nothing here is complex. The printed pieces x1..t3 and the constants
+//! A1 = 2/(g k alpha1 b3), A2 = 2/(g k alpha1 b4), A3 = 2/(g k beta1 d2), B1 = 1/(k g alpha2 b3),
+//! B2 = 1/(2 k g alpha2), B3 = 1/(k g alpha2 b4) are these same integrals written with
+//! arctan of possibly imaginary arguments; [`Coefficients`] reports them as complex
+//! numbers for the "working" panel, and `tests/printed.rs` evaluates the printed
+//! formulas literally in complex arithmetic against this module.
+//!
+//! The trajectory (6)-(8), joined as in (10), is
+//!
+//! ```text
+//! [0, theta0]:     x = x1(theta) - x1(theta0)
+//! [theta1, 0]:     x = x1(0) - x1(theta0) + x2(theta) - x2(0)
+//! (-pi/2, theta1]: x = x1(0) - x1(theta0) + x2(theta1) - x2(0) + x3(theta) - x3(theta1)    (10)
+//! ```
+//!
+//! and the same for y and t. Each bracket is evaluated as one definite integral,
+//! never as a difference of two large antiderivatives.
+//!
+//! # Errata found against the exact reference
+//!
+//! 1. **y3 (section 4): the sign of the logarithm.** With C - f3 = beta1 q3 and
+//!    `int u du/q = ln(q)/(2 d1) + (1/(2 d1)) int du/q` (because b = -1),
+//!
+//!    ```text
+//!    y3 = y0 - { 1/(g k beta2 d2) arctan((2 d1 tan(theta) - 1)/d2) + 1/(2 g k beta2) ln(d0 - tan(theta) + d1 tan^2(theta)) }
+//!    ```
+//!
+//!    The paper prints `- 1/(2 g k beta2) ln(...)`. With the printed sign y -> +infinity as
+//!    theta -> -pi/2 (the ball would rise again); with the corrected one y -> -infinity,
+//!    and y3 matches the quadrature to 1e-3 relative or better.
+//! 2. **The printed formulas are complex-valued.** b3 is imaginary for every launch, and b4
+//!    and d2 for some. Read literally in real f64 they give NaN. They are right in complex
+//!    arithmetic (real part, imaginary part zero), and this module uses their real forms.
+//! 3. **t2 and t3 as printed cancel catastrophically** as tan(theta) -> -infinity
+//!    (`-1 + 2 b2 u + 2 sqrt(b2) sqrt(q)` -> 0 from two large terms). The identity
+//!    `(w + R)(R - w) = Delta` gives the equivalent `-ln(R - w)` used here.
+//!
+//! # The asymptote (11)
+//!
+//! ```text
+//! x_as = A1 arctan(b3/(2 b1 cot(theta0) - 1)) + A2 arctan(b4/(1 - 2 b1 cot(theta1)))
+//!      + A3 arccot((1 - 2 d1 tan(theta1))/d2)                                    (11)
+//! ```
+//!
+//! Since `A arctan(b z) = (2/(g k alpha)) z atanc(b^2 z^2)` (see [`super::quadratic::atanc`]),
+//! (11) is evaluated in real arithmetic as
+//!
+//! ```text
+//! x_as = (2/(g k)) [ (z1 atanc(b3^2 z1^2) + z2 atanc(b4^2 z2^2))/alpha1 + z3 atanc(d2^2 z3^2)/beta1 ]
+//! z1 = 1/(2 b1 cot(theta0) - 1),  z2 = 1/(1 - 2 b1 cot(theta1)),  z3 = 1/(1 - 2 d1 tan(theta1))
+//! ```
+//!
+//! [`Analytic::asymptote_piecewise`] sums (10) at theta = -pi/2 instead; the two agree to rounding.
+
+use num_complex::Complex64;
+use serde::Serialize;
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
+
+use super::drag::{f, Drag};
+use super::params::Launch;
+use super::quadratic::{atanc, Quadratic};
+use super::Trajectory;
+
+/// A complex number as the "working" panel and the JSON show it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Complex {
+    /// Real part.
+    pub re: f64,
+    /// Imaginary part.
+    pub im: f64,
+}
+
+impl From<Complex64> for Complex {
+    fn from(z: Complex64) -> Self {
+        Complex { re: z.re, im: z.im }
+    }
+}
+
+/// `sqrt(x)` of a real number as a complex number: `i sqrt(-x)` for x < 0.
+pub fn csqrt(x: f64) -> Complex64 {
+    if x >= 0.0 {
+        Complex64::new(x.sqrt(), 0.0)
+    } else {
+        Complex64::new(0.0, (-x).sqrt())
+    }
+}
+
+/// Every coefficient of sections 3-5, as printed (theta1 in degrees).
+/// The complex ones are imaginary or real depending on the launch.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[allow(non_snake_case)]
+pub struct Coefficients {
+    /// (5)
+    pub alpha1: f64,
+    /// (5)
+    pub alpha2: f64,
+    /// theta1 = -theta0/2 - 45 deg, in degrees (section 4).
+    pub theta1: f64,
+    /// (9)
+    pub beta0: f64,
+    /// (9)
+    pub beta1: f64,
+    /// (9)
+    pub beta2: f64,
+    /// b1 = (1/(k V0^2 cos^2 theta0) + f(theta0))/alpha1
+    pub b1: f64,
+    /// b2 = alpha2/alpha1
+    pub b2: f64,
+    /// b3 = sqrt(-1 - 4 b1 b2)
+    pub b3: Complex,
+    /// b4 = sqrt(-1 + 4 b1 b2)
+    pub b4: Complex,
+    /// d0 = (1/(k V0^2 cos^2 theta0) + f(theta0) - beta0)/beta1
+    pub d0: f64,
+    /// d1 = beta2/beta1
+    pub d1: f64,
+    /// d2 = sqrt(4 d0 d1 - 1)
+    pub d2: Complex,
+    /// A1 = 2/(g k alpha1 b3)
+    pub A1: Complex,
+    /// A2 = 2/(g k alpha1 b4)
+    pub A2: Complex,
+    /// A3 = 2/(g k beta1 d2)
+    pub A3: Complex,
+    /// B1 = 1/(k g alpha2 b3)
+    pub B1: Complex,
+    /// B2 = 1/(2 k g alpha2)
+    pub B2: f64,
+    /// B3 = 1/(k g alpha2 b4)
+    pub B3: Complex,
+}
+
+/// alpha1 and alpha2 of (5). `ln tan(theta0/2 + pi/4) = asinh(tan theta0)`;
+/// alpha2 suffers 0/0 cancellation as theta0 -> 0, where its Taylor series
+/// `2 theta/3 + theta^3/45` (derived by expanding 1/sin and asinh(tan)) is used.
+pub fn alphas(theta0: f64) -> (f64, f64) {
+    let u0 = theta0.tan();
+    let gd_inv = u0.asinh();
+    let alpha1 = 2.0 * gd_inv / u0;
+    let alpha2 = if theta0 < 1e-3 {
+        theta0 * (2.0 / 3.0 + theta0 * theta0 / 45.0)
+    } else {
+        1.0 / theta0.sin() - gd_inv / (u0 * u0)
+    };
+    (alpha1, alpha2)
+}
+
+/// beta0, beta1, beta2 of (9) for a given theta1 (radians).
+pub fn betas(theta1: f64) -> (f64, f64, f64) {
+    let t89 = 89f64.to_radians();
+    let (tan89, f89) = (t89.tan(), f(t89));
+    let (s1, c1) = theta1.sin_cos();
+    let (u1, f1) = (theta1.tan(), f(theta1));
+    let sum = u1 + tan89;
+    let beta2 = ((f1 + f89) * c1 - 2.0 * sum) / (sum * sum * c1);
+    let beta1 = 2.0 * (1.0 + beta2 * s1) / c1;
+    let beta0 = f1 - beta1 * u1 + beta2 * u1 * u1;
+    (beta0, beta1, beta2)
+}
+
+/// The analytic model for one launch.
+#[derive(Debug, Clone)]
+pub struct Analytic {
+    launch: Launch,
+    drag: Drag,
+    alpha1: f64,
+    alpha2: f64,
+    beta: (f64, f64, f64),
+    theta1: f64,
+    u0: f64,
+    u1: f64,
+    q1: Quadratic,
+    q2: Quadratic,
+    q3: Quadratic,
+    /// 1/(g k)
+    gk_inv: f64,
+    /// x, y, t at theta = 0 and theta = theta1.
+    at0: [f64; 3],
+    at1: [f64; 3],
+}
+
+impl Analytic {
+    /// Computes the coefficients (5), (9) and the joints at theta = 0 and theta1.
+    pub fn new(launch: &Launch) -> Self {
+        let drag = Drag::new(launch);
+        let th0 = launch.theta0();
+        let (alpha1, alpha2) = alphas(th0);
+        let theta1 = -0.5 * th0 - FRAC_PI_4;
+        let beta = betas(theta1);
+        let c = drag.c();
+        let (b1, b2) = (c / alpha1, alpha2 / alpha1);
+        let (d0, d1) = ((c - beta.0) / beta.1, beta.2 / beta.1);
+        let mut a = Analytic {
+            launch: *launch,
+            drag,
+            alpha1,
+            alpha2,
+            beta,
+            theta1,
+            u0: th0.tan(),
+            u1: theta1.tan(),
+            q1: Quadratic {
+                a: b2,
+                b: 1.0,
+                c: -b1,
+            },
+            q2: Quadratic {
+                a: b2,
+                b: -1.0,
+                c: b1,
+            },
+            q3: Quadratic {
+                a: d1,
+                b: -1.0,
+                c: d0,
+            },
+            gk_inv: 1.0 / (launch.g() * launch.k()),
+            at0: [0.0; 3],
+            at1: [0.0; 3],
+        };
+        a.at0 = a.piece1(0.0);
+        a.at1 = add(a.at0, a.piece2(a.u1));
+        a
+    }
+
+    /// The launch.
+    pub fn launch(&self) -> &Launch {
+        &self.launch
+    }
+
+    /// theta1 = -theta0/2 - pi/4, radians.
+    pub fn theta1(&self) -> f64 {
+        self.theta1
+    }
+
+    /// `(x, y, t)` increments over [theta, theta0] for theta in [0, theta0]: (6)-(8), first lines.
+    fn piece1(&self, u: f64) -> [f64; 3] {
+        let s = self.gk_inv / self.alpha1;
+        let st = 1.0 / (self.launch.g() * (self.launch.k() * self.alpha1).sqrt());
+        [
+            s * self.q1.int_recip(self.u0, u),
+            s * self.q1.int_u_recip(self.u0, u),
+            -st * self.q1.int_rsqrt_neg(self.u0, u),
+        ]
+    }
+
+    /// Increments over [theta, 0] for theta in [theta1, 0]: (6)-(8), second lines.
+    fn piece2(&self, u: f64) -> [f64; 3] {
+        let s = self.gk_inv / self.alpha1;
+        let st = 1.0 / (self.launch.g() * (self.launch.k() * self.alpha1).sqrt());
+        [
+            -s * self.q2.int_recip(0.0, u),
+            -s * self.q2.int_u_recip(0.0, u),
+            -st * self.q2.int_rsqrt_left(0.0, u),
+        ]
+    }
+
+    /// Increments over [theta, theta1] for theta <= theta1: x3, y3 (corrected), t3.
+    fn piece3(&self, u: f64) -> [f64; 3] {
+        let s = self.gk_inv / self.beta.1;
+        let st = 1.0 / (self.launch.g() * (self.launch.k() * self.beta.1).sqrt());
+        [
+            -s * self.q3.int_recip(self.u1, u),
+            -s * self.q3.int_u_recip(self.u1, u),
+            -st * self.q3.int_rsqrt_left(self.u1, u),
+        ]
+    }
+
+    /// (x, y, t) at theta by (10).
+    pub fn state(&self, theta: f64) -> [f64; 3] {
+        let u = theta.tan();
+        if theta >= 0.0 {
+            self.piece1(u)
+        } else if theta >= self.theta1 {
+            add(self.at0, self.piece2(u))
+        } else {
+            add(self.at1, self.piece3(u))
+        }
+    }
+
+    /// The approximation of f used on the interval holding theta: f2 on
+    /// [theta1, theta0], f3 below theta1.
+    pub fn f_approx(&self, theta: f64) -> f64 {
+        let u = theta.tan();
+        if theta >= 0.0 {
+            (self.alpha1 + self.alpha2 * u) * u
+        } else if theta >= self.theta1 {
+            (self.alpha1 - self.alpha2 * u) * u
+        } else {
+            self.beta.0 + (self.beta.1 - self.beta.2 * u) * u
+        }
+    }
+
+    /// The asymptote by formula (11), in its real form.
+    pub fn asymptote_11(&self) -> f64 {
+        let b1 = self.q2.c;
+        let z1 = self.u0 / (2.0 * b1 - self.u0);
+        let z2 = self.u1 / (self.u1 - 2.0 * b1);
+        let z3 = 1.0 / (1.0 - 2.0 * self.q3.a * self.u1);
+        let g = |delta: f64, z: f64| z * atanc(delta * z * z);
+        2.0 * self.gk_inv
+            * ((g(self.q1.delta(), z1) + g(self.q2.delta(), z2)) / self.alpha1
+                + g(self.q3.delta(), z3) / self.beta.1)
+    }
+
+    /// The asymptote as the sum of the pieces of (10) at theta = -pi/2.
+    pub fn asymptote_piecewise(&self) -> f64 {
+        self.at1[0] + self.piece3(f64::NEG_INFINITY)[0]
+    }
+
+    /// All coefficients, for display.
+    pub fn coefficients(&self) -> Coefficients {
+        let (g, k) = (self.launch.g(), self.launch.k());
+        let (b1, b2) = (self.q2.c, self.q2.a);
+        let (b3, b4, d2) = (
+            csqrt(self.q1.delta()),
+            csqrt(self.q2.delta()),
+            csqrt(self.q3.delta()),
+        );
+        let one = Complex64::new(1.0, 0.0);
+        Coefficients {
+            alpha1: self.alpha1,
+            alpha2: self.alpha2,
+            theta1: self.theta1.to_degrees(),
+            beta0: self.beta.0,
+            beta1: self.beta.1,
+            beta2: self.beta.2,
+            b1,
+            b2,
+            b3: b3.into(),
+            b4: b4.into(),
+            d0: self.q3.c,
+            d1: self.q3.a,
+            d2: d2.into(),
+            A1: (one * 2.0 / (b3 * (g * k * self.alpha1))).into(),
+            A2: (one * 2.0 / (b4 * (g * k * self.alpha1))).into(),
+            A3: (one * 2.0 / (d2 * (g * k * self.beta.1))).into(),
+            B1: (one / (b3 * (k * g * self.alpha2))).into(),
+            B2: 1.0 / (2.0 * k * g * self.alpha2),
+            B3: (one / (b4 * (k * g * self.alpha2))).into(),
+        }
+    }
+}
+
+fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+impl Trajectory for Analytic {
+    fn launch(&self) -> &Launch {
+        &self.launch
+    }
+    fn x(&self, theta: f64) -> f64 {
+        self.state(theta)[0]
+    }
+    fn y(&self, theta: f64) -> f64 {
+        self.state(theta)[1]
+    }
+    fn t(&self, theta: f64) -> f64 {
+        self.state(theta)[2]
+    }
+    /// `dy/dtheta = -(1/(g k)) tan(theta) / (cos^2(theta) (C - f_approx))`.
+    fn dy_dtheta(&self, theta: f64) -> f64 {
+        let c = theta.cos();
+        -self.gk_inv * theta.tan() / (c * c * (self.drag.c() - self.f_approx(theta)))
+    }
+    fn asymptote(&self) -> f64 {
+        self.asymptote_11()
+    }
+}
+
+/// The lowest angle the analytic model is evaluated at for plotting: y and t
+/// diverge at -pi/2.
+pub const THETA_FLOOR: f64 = -FRAC_PI_2 + 1e-9;

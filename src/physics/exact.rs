@@ -1,0 +1,121 @@
+//! The exact reference: the quadratures (3) of the closed-form V(theta) (2).
+//!
+//! ```text
+//! x = -(1/g) int_{theta0}^{theta} V^2 dtheta,   y = -(1/g) int V^2 tan(theta) dtheta,
+//! t = -(1/g) int V / cos(theta) dtheta                                                 (3)
+//! ```
+//!
+//! With `V^2 = 1/(k D)` (see [`super::drag`]):
+//!
+//! - x is integrated in theta: `x = (1/(g k)) int_theta^theta0 dtheta / D(theta)`; the
+//!   integrand tends to 1/(g k) at -pi/2, so x_as = x(-pi/2) is a proper integral.
+//! - y and t are integrated in `phi = asinh(tan theta)` (`dphi = dtheta / cos theta`):
+//!   `y = (1/(g k)) int_phi^phi0 tanh(phi)/D dphi`, `t = (1/(g sqrt k)) int_phi^phi0 dphi/sqrt(D)`.
+//!   Both integrands stay bounded as theta -> -pi/2 (phi -> -inf), where y and t
+//!   diverge only because the interval grows like ln(1/cos theta).
+//!
+//! Each integral is adaptive Gauss-Kronrod (G7-K15) to 1e-13 relative, with an
+//! absolute floor of 1e-14 V_term^2/g for y, which crosses zero.
+
+use super::drag::Drag;
+use super::params::Launch;
+use super::quadrature::integrate;
+use super::Trajectory;
+use std::f64::consts::FRAC_PI_2;
+
+const REL_TOL: f64 = 1e-13;
+const MAX_INTERVALS: usize = 4000;
+
+/// The exact model for one launch.
+#[derive(Debug, Clone, Copy)]
+pub struct Exact {
+    drag: Drag,
+    phi0: f64,
+    /// V_term^2 / g = 1/(g k): the length scale.
+    scale: f64,
+}
+
+impl Exact {
+    /// Prepares the quadratures for a launch.
+    pub fn new(launch: &Launch) -> Self {
+        Exact {
+            drag: Drag::new(launch),
+            phi0: launch.theta0().tan().asinh(),
+            scale: 1.0 / (launch.g() * launch.k()),
+        }
+    }
+
+    /// The speed law (2).
+    pub fn drag(&self) -> &Drag {
+        &self.drag
+    }
+
+    /// V(theta), m/s.
+    pub fn speed(&self, theta: f64) -> f64 {
+        self.drag.speed(theta)
+    }
+
+    fn phi(theta: f64) -> f64 {
+        theta.tan().asinh()
+    }
+}
+
+impl Trajectory for Exact {
+    fn launch(&self) -> &Launch {
+        self.drag.launch()
+    }
+
+    fn x(&self, theta: f64) -> f64 {
+        let d = &self.drag;
+        let th0 = self.launch().theta0();
+        self.scale
+            * integrate(
+                |th| 1.0 / d.d(th),
+                theta.max(-FRAC_PI_2),
+                th0,
+                0.0,
+                REL_TOL,
+                MAX_INTERVALS,
+            )
+            .value
+    }
+
+    fn y(&self, theta: f64) -> f64 {
+        let d = &self.drag;
+        self.scale
+            * integrate(
+                |p| p.tanh() / d.d_phi(p),
+                Self::phi(theta),
+                self.phi0,
+                1e-14,
+                REL_TOL,
+                MAX_INTERVALS,
+            )
+            .value
+    }
+
+    fn t(&self, theta: f64) -> f64 {
+        let d = &self.drag;
+        let l = self.launch();
+        integrate(
+            |p| 1.0 / d.d_phi(p).sqrt(),
+            Self::phi(theta),
+            self.phi0,
+            0.0,
+            REL_TOL,
+            MAX_INTERVALS,
+        )
+        .value
+            / (l.g() * l.k().sqrt())
+    }
+
+    /// `dy/dtheta = -V^2 tan(theta)/g`, exactly.
+    fn dy_dtheta(&self, theta: f64) -> f64 {
+        let v = self.speed(theta);
+        -v * v * theta.tan() / self.launch().g()
+    }
+
+    fn asymptote(&self) -> f64 {
+        self.x(-FRAC_PI_2)
+    }
+}

@@ -1,0 +1,238 @@
+//! Classic fourth-order Runge-Kutta on system (1), in natural axes, in time.
+//!
+//! State `s = (V, theta, x, y)`, right-hand side
+//! `(-g sin(theta) - g k V^2, -g cos(theta)/V, V cos(theta), V sin(theta))`.
+//!
+//! # Step rule
+//!
+//! The local time scale of (1) is `V/(g (1 + k V^2))`: it is V/g where gravity
+//! turns the velocity (the apex of a steep, slow shot) and 1/(g k V) where drag
+//! brakes a fast projectile. Each step is `h = EPS * V/(g (1 + k V^2))`, so the step
+//! count does not depend on the units or on V0/V_term, and the error is uniform
+//! over the domain. `EPS` = [`STEP_FRACTION`] puts the asymptote, apex and impact
+//! within 1e-6 of the exact reference everywhere on the supported domain
+//! (`tests/accuracy.rs` checks it on a grid).
+//!
+//! # Stopping and the tail
+//!
+//! On the trajectory `dx/dtheta = -V^2/g` exactly, and V -> V_term as theta -> -pi/2,
+//! so the x still to come from a state is `V^2 (theta + pi/2)/g` to second order.
+//! Integration stops once that tail is below 1e-10 of x, and the asymptote is
+//! x plus the tail.
+//!
+//! # Events
+//!
+//! The apex (theta = 0) and the impact (y = 0 on the way down) are located inside
+//! the step that crosses them by solving `event(rk4(s_n, h*)) = 0` for the sub-step
+//! h* with the secant method (Illinois variant), so they carry RK4's accuracy,
+//! not the sample spacing.
+
+use super::params::Launch;
+use super::{Impact, Point};
+use serde::Serialize;
+use std::f64::consts::FRAC_PI_2;
+
+/// The step as a fraction of the local time scale `V/(g (1 + k V^2))`.
+pub const STEP_FRACTION: f64 = 0.03;
+/// Stop when the remaining x is below this fraction of x.
+pub const TAIL_TOLERANCE: f64 = 1e-10;
+/// Before the impact, a step is at most this fraction of `V0 sin(theta0)/g`.
+pub const EVENT_FRACTION: f64 = 0.02;
+const MAX_STEPS: usize = 200_000;
+
+/// One sample of the integration: t (s), x, y (m), V (m/s), theta (rad).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Sample {
+    /// Time, s.
+    pub t: f64,
+    /// Horizontal distance, m.
+    pub x: f64,
+    /// Height, m.
+    pub y: f64,
+    /// Speed, m/s.
+    pub v: f64,
+    /// Slope angle, radians.
+    pub theta: f64,
+}
+
+#[derive(Clone, Copy)]
+struct State {
+    v: f64,
+    theta: f64,
+    x: f64,
+    y: f64,
+}
+
+struct System {
+    g: f64,
+    k: f64,
+}
+
+impl System {
+    fn rhs(&self, s: &State) -> State {
+        let (sn, cs) = s.theta.sin_cos();
+        State {
+            v: -self.g * (sn + self.k * s.v * s.v),
+            theta: -self.g * cs / s.v,
+            x: s.v * cs,
+            y: s.v * sn,
+        }
+    }
+
+    fn step(&self, s: &State, h: f64) -> State {
+        let add = |a: &State, b: &State, c: f64| State {
+            v: a.v + c * b.v,
+            theta: a.theta + c * b.theta,
+            x: a.x + c * b.x,
+            y: a.y + c * b.y,
+        };
+        let k1 = self.rhs(s);
+        let k2 = self.rhs(&add(s, &k1, 0.5 * h));
+        let k3 = self.rhs(&add(s, &k2, 0.5 * h));
+        let k4 = self.rhs(&add(s, &k3, h));
+        let w = h / 6.0;
+        State {
+            v: s.v + w * (k1.v + 2.0 * (k2.v + k3.v) + k4.v),
+            theta: s.theta + w * (k1.theta + 2.0 * (k2.theta + k3.theta) + k4.theta),
+            x: s.x + w * (k1.x + 2.0 * (k2.x + k3.x) + k4.x),
+            y: s.y + w * (k1.y + 2.0 * (k2.y + k3.y) + k4.y),
+        }
+    }
+
+    /// Sub-step `h* in (0, h]` with `event(step(s, h*)) = 0`, given that
+    /// `event(s) > 0 >= event(step(s, h))`.
+    fn locate(&self, s: &State, h: f64, event: impl Fn(&State) -> f64) -> (f64, State) {
+        let (mut a, mut fa) = (0.0, event(s));
+        let end = self.step(s, h);
+        let (mut b, mut fb) = (h, event(&end));
+        let mut best = (h, end);
+        let mut side = 0;
+        for _ in 0..60 {
+            if fb == 0.0 || (b - a).abs() <= 1e-15 * h {
+                break;
+            }
+            let c = (a * fb - b * fa) / (fb - fa);
+            let sc = self.step(s, c);
+            let fc = event(&sc);
+            best = (c, sc);
+            if fc == 0.0 {
+                break;
+            }
+            if (fc > 0.0) == (fa > 0.0) {
+                a = c;
+                fa = fc;
+                if side == -1 {
+                    fb *= 0.5;
+                }
+                side = -1;
+            } else {
+                b = c;
+                fb = fc;
+                if side == 1 {
+                    fa *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        best
+    }
+}
+
+/// The RK4 solution of one launch.
+#[derive(Debug, Clone)]
+pub struct Numeric {
+    /// Every step, from launch to the stop near theta = -pi/2.
+    pub samples: Vec<Sample>,
+    /// x_as: the last x plus the tail `V^2 (theta + pi/2)/g`, m.
+    pub asymptote: f64,
+    /// The apex, located in its step.
+    pub apex: Point,
+    /// The impact on y = 0, located in its step.
+    pub impact: Impact,
+}
+
+impl Numeric {
+    /// Integrates with the default step rule.
+    pub fn solve(launch: &Launch) -> Self {
+        Self::solve_with(launch, STEP_FRACTION, true)
+    }
+
+    /// Integrates with step fraction `eps`; `keep_samples = false` stores only
+    /// the events and the asymptote (for sweeps).
+    pub fn solve_with(launch: &Launch, eps: f64, keep_samples: bool) -> Self {
+        let sys = System {
+            g: launch.g(),
+            k: launch.k(),
+        };
+        let mut s = State {
+            v: launch.v0(),
+            theta: launch.theta0(),
+            x: 0.0,
+            y: 0.0,
+        };
+        let mut t = 0.0;
+        let mut samples = Vec::new();
+        let sample = |t: f64, s: &State| Sample {
+            t,
+            x: s.x,
+            y: s.y,
+            v: s.v,
+            theta: s.theta,
+        };
+        if keep_samples {
+            samples.push(sample(t, &s));
+        }
+        let mut apex = None;
+        let mut impact = None;
+        let tail = |s: &State| s.v * s.v * (s.theta + FRAC_PI_2) / sys.g;
+        // Until the impact, no step may exceed a fraction of the vacuum time of
+        // ascent, so a flat shot's apex and impact fall in different steps.
+        let event_cap = EVENT_FRACTION * launch.v0() * launch.theta0().sin() / launch.g();
+        for _ in 0..MAX_STEPS {
+            let mut h = eps * s.v / (sys.g * (1.0 + sys.k * s.v * s.v));
+            if impact.is_none() {
+                h = h.min(event_cap);
+            }
+            let next = sys.step(&s, h);
+            if apex.is_none() && next.theta <= 0.0 {
+                let (hs, e) = sys.locate(&s, h, |q| q.theta);
+                apex = Some(Point {
+                    x: e.x,
+                    y: e.y,
+                    t: t + hs,
+                });
+            }
+            if impact.is_none() && apex.is_some() && next.y <= 0.0 && s.y > 0.0 {
+                let (hs, e) = sys.locate(&s, h, |q| q.y);
+                impact = Some(Impact {
+                    x: e.x,
+                    t: t + hs,
+                    theta: e.theta.to_degrees(),
+                });
+            }
+            s = next;
+            t += h;
+            if keep_samples {
+                samples.push(sample(t, &s));
+            }
+            if impact.is_some() && tail(&s) <= TAIL_TOLERANCE * s.x {
+                break;
+            }
+        }
+        let nan_point = Point {
+            x: f64::NAN,
+            y: f64::NAN,
+            t: f64::NAN,
+        };
+        Numeric {
+            samples,
+            asymptote: s.x + tail(&s),
+            apex: apex.unwrap_or(nan_point),
+            impact: impact.unwrap_or(Impact {
+                x: f64::NAN,
+                t: f64::NAN,
+                theta: f64::NAN,
+            }),
+        }
+    }
+}

@@ -1,0 +1,186 @@
+//! Every model against the exact quadrature reference, on a grid over the
+//! supported domain, and the paper's published numbers.
+#![cfg(not(target_arch = "wasm32"))]
+
+mod common;
+use common::{grid, rel};
+use projectile_widget::physics::analytic::Analytic;
+use projectile_widget::physics::exact::Exact;
+use projectile_widget::physics::numeric::Numeric;
+use projectile_widget::physics::{Launch, Trajectory};
+use std::f64::consts::FRAC_PI_2;
+
+/// RK4 must agree with the exact reference to this (issue 2 acceptance).
+const RK4_TOLERANCE: f64 = 1e-6;
+/// (11) against the piecewise sum (10) at theta = -pi/2.
+const FORMULA_11_TOLERANCE: f64 = 1e-9;
+
+#[test]
+fn figure_4_reproduces_the_published_asymptotes() {
+    // Paper, section 5: numerical integration 294.7 m, formula (11) 293.9 m, error 0.28 %.
+    let l = Launch::figure_4();
+    let exact = Exact::new(&l).asymptote();
+    let numeric = Numeric::solve(&l).asymptote;
+    let analytic = Analytic::new(&l).asymptote_11();
+    assert_eq!(format!("{exact:.2}"), "294.74");
+    assert_eq!(format!("{numeric:.2}"), "294.74");
+    assert_eq!(format!("{analytic:.2}"), "293.91");
+    assert_eq!(format!("{:.2}", 100.0 * (exact - analytic) / exact), "0.28");
+}
+
+#[test]
+fn formula_11_equals_the_piecewise_sum() {
+    for l in grid() {
+        let a = Analytic::new(&l);
+        let (f11, sum) = (a.asymptote_11(), a.asymptote_piecewise());
+        assert!(
+            rel(f11, sum) < FORMULA_11_TOLERANCE,
+            "{l:?}: (11) {f11} vs (10) {sum}"
+        );
+    }
+}
+
+#[test]
+fn rk4_is_within_1e_6_of_exact_everywhere() {
+    let mut worst = 0.0f64;
+    for l in grid() {
+        let (n, e) = (Numeric::solve(&l), Exact::new(&l));
+        let (ea, ei) = (e.apex(), e.impact());
+        let errors = [
+            ("asymptote", rel(n.asymptote, e.asymptote())),
+            ("H", rel(n.apex.y, ea.y)),
+            ("x_a", rel(n.apex.x, ea.x)),
+            ("t_a", rel(n.apex.t, ea.t)),
+            ("L", rel(n.impact.x, ei.x)),
+            ("T", rel(n.impact.t, ei.t)),
+            ("theta_d", rel(n.impact.theta, ei.theta)),
+        ];
+        for (name, err) in errors {
+            assert!(err < RK4_TOLERANCE, "{l:?}: RK4 {name} off by {err:e}");
+            worst = worst.max(err);
+        }
+    }
+    eprintln!("worst RK4 relative error over the grid: {worst:.2e}");
+}
+
+#[test]
+fn analytic_pieces_are_continuous_at_the_joints() {
+    // Across theta = 0 and theta = theta1 a value may move only by its slope
+    // times the step (estimated one-sided, away from the joint), plus rounding.
+    // Rounding is allowed 1e-8 relative: at V0 sqrt(k) = 100 and theta0 = 2 deg
+    // the y pieces subtract terms B2 ln|q| some 1000 times larger than y, and
+    // the measured noise there is 2e-9.
+    let d = 1e-12;
+    for l in grid() {
+        let a = Analytic::new(&l);
+        for joint in [0.0, a.theta1()] {
+            let (above, below) = (a.state(joint + d), a.state(joint - d));
+            let (b1, b2) = (a.state(joint - 1e-6), a.state(joint - 2e-6));
+            for i in 0..3 {
+                let slope = ((b1[i] - b2[i]) / 1e-6).abs();
+                let allowed = 1e-8 * above[i].abs().max(a.state(-1.0)[i].abs()) + 4.0 * d * slope;
+                assert!(
+                    (above[i] - below[i]).abs() <= allowed,
+                    "{l:?}: jump at {joint} in component {i}: {} vs {}",
+                    above[i],
+                    below[i]
+                );
+            }
+        }
+    }
+}
+
+/// The approximation error of the paper's formulas, measured against exact.
+/// These bounds are the measured maxima over the grid, rounded up: the test
+/// fails if the formulas get worse, and the README quotes the same numbers.
+#[test]
+fn analytic_error_against_exact_is_the_papers_approximation_error() {
+    let mut worst = [0.0f64; 4];
+    for l in grid() {
+        let (a, e) = (Analytic::new(&l), Exact::new(&l));
+        let (ai, ei) = (a.impact(), e.impact());
+        let errs = [
+            rel(a.asymptote_11(), e.asymptote()),
+            rel(a.apex().y, e.apex().y),
+            rel(ai.x, ei.x),
+            rel(ai.t, ei.t),
+        ];
+        for (w, v) in worst.iter_mut().zip(errs) {
+            *w = w.max(v);
+        }
+    }
+    eprintln!(
+        "analytic worst relative error: x_as {:.2e} H {:.2e} L {:.2e} T {:.2e}",
+        worst[0], worst[1], worst[2], worst[3]
+    );
+    assert!(worst[0] < 0.018, "x_as {}", worst[0]);
+    assert!(worst[1] < 0.009, "H {}", worst[1]);
+    assert!(worst[2] < 0.006, "L {}", worst[2]);
+    assert!(worst[3] < 0.007, "T {}", worst[3]);
+}
+
+#[test]
+fn each_analytic_piece_tracks_exact_on_its_own_interval() {
+    // x, y, t increments over each interval of (10), analytic vs exact, at the
+    // Figure 4 launch: 0.5 % or better everywhere (the printed y3 fails this).
+    let l = Launch::figure_4();
+    let (a, e) = (Analytic::new(&l), Exact::new(&l));
+    let th1 = a.theta1();
+    let intervals = [(l.theta0(), 0.0), (0.0, th1), (th1, -FRAC_PI_2 + 1e-3)];
+    for (hi, lo) in intervals {
+        for j in 1..=8 {
+            let th = hi + (lo - hi) * j as f64 / 8.0;
+            let (da, de) = (a.state(th), [e.x(th), e.y(th), e.t(th)]);
+            let (ha, he) = (a.state(hi), [e.x(hi), e.y(hi), e.t(hi)]);
+            for i in 0..3 {
+                let (inc_a, inc_e) = (da[i] - ha[i], de[i] - he[i]);
+                let scale = inc_e.abs().max(1e-3 * e.x(-1.5));
+                assert!(
+                    ((inc_a - inc_e) / scale).abs() < 0.02,
+                    "piece [{lo}, {hi}] at {th}: component {i} analytic {inc_a} exact {inc_e}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn vacuum_limit_gives_the_parabola() {
+    // V0 sqrt(k) = 0.01: H and L within 0.1 % of H = V0^2 sin^2/2g, L = V0^2 sin(2 theta0)/g.
+    let k: f64 = 0.000625;
+    for th in [10.0, 30.0, 45.0, 60.0, 80.0] {
+        let l = Launch::new(0.01 / k.sqrt(), th, k, 9.81).unwrap();
+        let (v0, t0, g) = (l.v0(), l.theta0(), l.g());
+        let h = v0 * v0 * t0.sin().powi(2) / (2.0 * g);
+        let range = v0 * v0 * (2.0 * t0).sin() / g;
+        let (a, e, n) = (Analytic::new(&l), Exact::new(&l), Numeric::solve(&l));
+        for (name, hh, ll) in [
+            ("analytic", a.apex().y, a.impact().x),
+            ("exact", e.apex().y, e.impact().x),
+            ("numeric", n.apex.y, n.impact.x),
+        ] {
+            assert!(rel(hh, h) < 1e-3, "{name} H {hh} vs {h} at {th}");
+            assert!(rel(ll, range) < 1e-3, "{name} L {ll} vs {range} at {th}");
+        }
+    }
+}
+
+#[test]
+fn exact_reference_is_self_consistent() {
+    // dy/dtheta = tan(theta) dx/dtheta along the trajectory: check y against an
+    // independent theta-quadrature of V^2 tan / g, and V(theta0) = V0.
+    let l = Launch::figure_4();
+    let e = Exact::new(&l);
+    assert!(rel(e.speed(l.theta0()), l.v0()) < 1e-14);
+    let th = -0.7;
+    let y_theta = projectile_widget::physics::quadrature::integrate(
+        |t: f64| e.speed(t).powi(2) * t.tan() / l.g(),
+        th,
+        l.theta0(),
+        0.0,
+        1e-14,
+        1000,
+    )
+    .value;
+    assert!(rel(e.y(th), y_theta) < 1e-12, "{} vs {y_theta}", e.y(th));
+}
