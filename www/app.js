@@ -145,7 +145,7 @@ function fmtCoef(v) {
   if (scale === 0) return "0";
   if (Math.abs(v.re) <= 1e-9 * scale) return `${fmtSig(v.im)} i`;
   if (Math.abs(v.im) <= 1e-9 * scale) return fmtSig(v.re);
-  return `${fmtSig(v.re)} ${v.im < 0 ? "−" : "+"} ${fmtSig(Math.abs(v.im))} i`;
+  return `${fmtSig(v.re)} ${v.im < 0 ? "-" : "+"} ${fmtSig(Math.abs(v.im))} i`;
 }
 
 function getPath(obj, path) {
@@ -306,7 +306,7 @@ function scheduleUrlSync() {
 function writeUrl() {
   try {
     const params = new URLSearchParams(window.location.search);
-    for (const name of PARAM_NAMES) params.set(name, fmtPlain(lastGood[name]));
+    for (const name of PARAM_NAMES) params.set(name, String(lastGood[name]));
     for (const name of FLAGS) {
       if (lastGood[name]) params.set(name, "1");
       else params.delete(name);
@@ -685,6 +685,7 @@ async function main() {
   resizeCanvases();      // backing stores and pixel ratio before the first draw
   paramsDirty = false;
   compute();
+  if (!result) document.documentElement.dataset.app = "error";
   writeUrl();            // replace hostile/invalid query parameters right away
 }
 

@@ -2,6 +2,7 @@
 import { after, before, test } from "node:test";
 import assert from "node:assert/strict";
 import { allReadouts, gotoReady, openPage, queryOf, readout, setup } from "./lib.mjs";
+import { useStub } from "./stub.mjs";
 
 let env;
 before(async () => {
@@ -199,6 +200,55 @@ test("slider drags are coalesced into animation frames", async () => {
     assert.equal(seen.afterEvents, seen.initial, "nothing recomputed inside the input handlers");
     assert.notEqual(seen.afterFrames, seen.initial, "recomputed in the next frame");
     assert.equal(await s.page.inputValue("input[type=number][name=v0]"), "149");
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});
+
+test("errors thrown by the widget show in the alert area; the last valid state stays", async () => {
+  const s = await openPage(env);
+  try {
+    await useStub(s.page);
+    await gotoReady(env, s.page);
+    assert.equal(await readout(s.page, "asymptote.analytic"), "120.0");
+    const body = await s.page.innerText("body");
+    assert.ok(!/NaN|Infinity|undefined|null/.test(body), "NaN/missing fields are shown as a dash");
+    assert.equal(await readout(s.page, "asymptote.formula12"), "—");
+    assert.equal(await readout(s.page, "working.alpha1"), "—");
+
+    await s.page.fill("input[type=number][name=v0]", "250");
+    const alert = s.page.locator('#app-alert[role="alert"]');
+    await alert.waitFor({ state: "visible" });
+    assert.match(await alert.textContent(), /boom/);
+    assert.equal(await readout(s.page, "asymptote.analytic"), "120.0");
+    assert.equal(await s.page.inputValue("input[type=range][name=v0]"), "120");
+
+    // an Error naming a parameter goes next to that parameter
+    await s.page.fill("input[type=number][name=theta0]", "89.5");
+    await s.page.locator("#theta0-error").waitFor({ state: "visible" });
+    assert.match(await s.page.textContent("#theta0-error"), /theta0 must be in \(0, 90\)/);
+
+    // recovery
+    await s.page.fill("input[type=number][name=theta0]", "45");
+    await s.page.fill("input[type=number][name=v0]", "100");
+    await s.page.waitForFunction(() => document.querySelector('[data-readout="asymptote.analytic"]').textContent === "100.0");
+    assert.equal(await alert.isVisible(), false);
+    s.assertClean();
+  } finally {
+    await s.close();
+  }
+});
+
+test("Download CSV saves the widget's CSV", async () => {
+  const s = await openPage(env, { acceptDownloads: true });
+  try {
+    await gotoReady(env, s.page);
+    const [download] = await Promise.all([s.page.waitForEvent("download"), s.page.click("#download-csv")]);
+    assert.match(download.suggestedFilename(), /^trajectory_v0-120_theta0-45_.*\.csv$/);
+    const path = await download.path();
+    const text = (await import("node:fs")).readFileSync(path, "utf8");
+    assert.ok(text.includes(",") && text.split("\n").length > 2, text.slice(0, 200));
     s.assertClean();
   } finally {
     await s.close();

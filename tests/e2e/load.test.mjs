@@ -139,3 +139,19 @@ for (const width of [360, 1280]) {
     }
   });
 }
+
+test("a friendly message when WebAssembly cannot be loaded", async () => {
+  const s = await openPage(env);
+  try {
+    await s.page.route("**/pkg/**", (route) => route.abort());
+    await s.page.goto(env.baseUrl);
+    await s.page.waitForSelector('html[data-app="error"]', { timeout: 10000 });
+    const alert = s.page.locator('#app-alert[role="alert"]');
+    assert.equal(await alert.isVisible(), true);
+    assert.match(await alert.textContent(), /could not be started/);
+    assert.equal(await s.page.isDisabled("input[type=range][name=v0]"), true);
+    assert.deepEqual(s.problems.page, [], "no uncaught errors");
+  } finally {
+    await s.close();
+  }
+});

@@ -1,0 +1,36 @@
+// A stand-in for pkg/projectile_widget.js, served with page.route(), to test how the
+// page copes with a misbehaving widget (thrown panics, NaN and missing fields).
+export const STUB_WIDGET = `
+export default async function init() {}
+export function solve() { return {}; }
+export class Widget {
+  constructor(c) { this.c = c; }
+  set(p) {
+    if (p.v0 === 250) throw new Error("RuntimeError: unreachable (panicked at src/chart/mod.rs:1:1: boom)");
+    if (p.theta0 === 89.5) throw new Error("theta0 must be in (0, 90) degrees, got 89.5");
+    this.redraw();
+    return {
+      params: { v0: p.v0, theta0: p.theta0, k: p.k, g: p.g },
+      asymptote: { analytic: p.v0, numeric: p.v0, exact: p.v0, formula12: NaN, formula13: Infinity },
+      apex: { analytic: { x: null, y: undefined, t: "3" } },
+      impact: {},
+      working: { alpha1: NaN, b3: { re: NaN, im: 1 } },
+    };
+  }
+  set_pixel_ratio() {}
+  redraw() {
+    for (const cv of Object.values(this.c)) {
+      const x = cv.getContext("2d");
+      x.fillStyle = "#fff"; x.fillRect(0, 0, cv.width, cv.height);
+      x.fillStyle = "#000"; x.fillRect(0, 0, 10, 10);
+    }
+  }
+  csv() { return "x,y\\n0,0\\n"; }
+  free() {}
+}
+`;
+
+export function useStub(page) {
+  return page.route("**/pkg/projectile_widget.js", (route) =>
+    route.fulfill({ status: 200, contentType: "text/javascript", body: STUB_WIDGET }));
+}
