@@ -60,23 +60,23 @@ function parseNumber(text) {
 
 function rangeText(name) {
   const p = PARAMS[name];
-  return `${fmtPlain(p.min)} to ${fmtPlain(p.max)} ${p.unit}`;
+  return `between ${fmtPlain(p.min)} and ${fmtPlain(p.max)} ${p.unit}`;
 }
 
 /** Returns null if `value` is acceptable for parameter `name`, else a message. */
 function checkValue(name, value, raw) {
   const p = PARAMS[name];
   if (raw !== undefined && raw.trim() === "") {
-    return `${p.label} is required: enter a number from ${rangeText(name)}.`;
+    return `${p.label} is required: enter a number ${rangeText(name)}.`;
   }
   if (typeof value !== "number" || Number.isNaN(value)) {
-    return `${p.label} must be a number from ${rangeText(name)}.`;
+    return `${p.label} must be a number ${rangeText(name)}.`;
   }
   if (!Number.isFinite(value)) {
-    return `${p.label} must be a finite number from ${rangeText(name)}.`;
+    return `${p.label} must be a finite number ${rangeText(name)}.`;
   }
   if (value < p.min || value > p.max) {
-    return `${p.label} must be from ${rangeText(name)}, got ${fmtPlain(value)}.`;
+    return `${p.label} must be ${rangeText(name)}, got ${fmtPlain(value)}.`;
   }
   return null;
 }
@@ -277,7 +277,7 @@ function readUrl() {
     const value = parseNumber(raw);
     const problem = checkValue(name, value, raw);
     if (problem) {
-      const why = raw.trim() === "" ? "empty" : Number.isNaN(value) ? "not a number" : `outside ${rangeText(name)}`;
+      const why = raw.trim() === "" ? "empty" : Number.isNaN(value) ? "not a number" : `not ${rangeText(name)}`;
       ignored.push(`${name}: ${why}, using ${fmtPlain(DEFAULTS[name])}`);
     } else {
       state[name] = value;
@@ -396,7 +396,7 @@ function wireControls() {
       const value = parseNumber(raw);
       // Chromium reports unparsable text (e.g. "1e400", "1e") as "" with badInput.
       const problem = field.validity && field.validity.badInput
-        ? `${PARAMS[name].label} must be a number from ${rangeText(name)}.`
+        ? `${PARAMS[name].label} must be a number ${rangeText(name)}.`
         : checkValue(name, value, raw);
       setFieldError(name, problem);
       if (problem) return; // keep the last valid state drawn
@@ -654,7 +654,7 @@ async function main() {
   if (ignored.length) {
     setAppMessage("url", {
       title: "Some URL parameters were ignored:",
-      text: "they were missing, not numbers or out of range, so defaults are used.",
+      text: "they were not valid numbers in the supported range, so defaults are used.",
       items: ignored,
       dismissible: true,
     });
