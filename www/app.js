@@ -140,6 +140,7 @@ function fmtSig(x) {
 /** Real number or {re, im}. Purely imaginary values read "1.234 i". */
 function fmtCoef(v) {
   if (isNum(v)) return fmtSig(v);
+  if (v instanceof Map) v = { re: v.get("re"), im: v.get("im") };
   if (!v || typeof v !== "object" || !isNum(v.re) || !isNum(v.im)) return DASH;
   const scale = Math.max(Math.abs(v.re), Math.abs(v.im));
   if (scale === 0) return "0";
@@ -151,6 +152,10 @@ function fmtCoef(v) {
 function getPath(obj, path) {
   let cur = obj;
   for (const part of path.split(".")) {
+    if (cur instanceof Map) {
+      cur = cur.get(part); // in case the bindings ever hand back Maps
+      continue;
+    }
     if (cur === null || typeof cur !== "object" || !Object.prototype.hasOwnProperty.call(cur, part)) return undefined;
     cur = cur[part];
   }
