@@ -140,7 +140,8 @@ fn e2e_tests() -> Result<()> {
         return Ok(());
     }
     let mut cmd = Command::new("node");
-    cmd.args(["--test", "tests/e2e/"]);
+    // One file at a time: each test file drives its own chromium.
+    cmd.args(["--test", "--test-concurrency=1", "tests/e2e/"]);
     run_node_against_dist(cmd)
 }
 
