@@ -44,7 +44,7 @@ impl Param {
 
     fn accepts(self, value: f64) -> bool {
         match self {
-            Param::Theta0 => value > 0.0 && value < 90.0,
+            Param::Theta0 => value > 0.0 && value < 90.0 && value.to_radians() > 0.0, // 5e-324 deg is 0 rad
             _ => value > 0.0,
         }
     }
