@@ -495,8 +495,8 @@ function updateDescriptions(r) {
       `and f3 (β0 = ${t("working.beta0")}, β1 = ${t("working.beta1")}, β2 = ${t("working.beta2")}) below θ1.`,
     sweep:
       `Asymptote x_as against launch angle θ0 from 0° to 90° for V0 = ${fmtPlain(p.v0)} m/s, k = ${fmtPlain(p.k)} s²/m², ` +
-      `by formulas (11), (12), (13) and RK4. At θ0 = ${fmtPlain(p.theta0)}°: (11) ${t("asymptote.analytic")} m, ` +
-      `(12) ${t("asymptote.formula12")} m, (13) ${t("asymptote.formula13")} m, RK4 ${t("asymptote.numeric")} m.`,
+      `by the exact quadrature and formulas (11), (12), (13). At θ0 = ${fmtPlain(p.theta0)}°: (11) ${t("asymptote.analytic")} m, ` +
+      `(12) ${t("asymptote.formula12")} m, (13) ${t("asymptote.formula13")} m, exact ${t("asymptote.exact")} m.`,
   };
   for (const name of CHARTS) {
     const el = $(`[data-desc="${name}"]`);

@@ -15,6 +15,9 @@ const WASM_OPT_FEATURES: &[&str] = &[
     "--enable-nontrapping-float-to-int",
     "--enable-sign-ext",
     "--enable-mutable-globals",
+    // rustc >= 1.82 enables these two for wasm32 by default.
+    "--enable-reference-types",
+    "--enable-multivalue",
 ];
 
 /// The `dist/` directory in the workspace root.
@@ -89,26 +92,16 @@ pub fn dist() -> Result<()> {
 /// Runs `wasm-opt -Oz` in place if wasm-opt is available. A wasm-opt failure
 /// keeps the unoptimised file and prints a warning.
 fn optimize(wasm: &Path) -> Result<()> {
-    if !tools::wasm_opt_available() {
+    let Some(mut cmd) = tools::wasm_opt() else {
         return Ok(());
-    }
-    let tmp = wasm.with_extension("opt.wasm");
-    let wasm_opt = |extra: &[&str]| {
-        let mut cmd = Command::new("wasm-opt");
-        cmd.arg("-Oz")
-            .args(WASM_OPT_FEATURES)
-            .args(extra)
-            .arg(wasm)
-            .arg("-o")
-            .arg(&tmp);
-        util::run(&mut cmd)
     };
-    // Newer rustc may emit reference types / multi-value; retry with those
-    // enabled before giving up.
-    let result = wasm_opt(&[]).or_else(|_| {
-        println!("wasm-opt failed; retrying with reference types and multi-value enabled");
-        wasm_opt(&["--enable-reference-types", "--enable-multivalue"])
-    });
+    let tmp = wasm.with_extension("opt.wasm");
+    cmd.arg("-Oz")
+        .args(WASM_OPT_FEATURES)
+        .arg(wasm)
+        .arg("-o")
+        .arg(&tmp);
+    let result = util::run(&mut cmd);
     match result {
         Ok(()) => fs::rename(&tmp, wasm)?,
         Err(err) => {

@@ -120,22 +120,30 @@ pub fn ensure_chromium() -> Result<Browser> {
     Ok(browser)
 }
 
-/// Whether `wasm-opt` is usable, trying `apt-get install binaryen` once if
-/// it is not. Failure to install is not an error: optimisation is optional.
-pub fn wasm_opt_available() -> bool {
-    if util::has_program("wasm-opt", "--version") {
-        return true;
+/// A `wasm-opt` command, from npm's `binaryen` pinned in `xtask/npm/package.json`
+/// (installed there with `npm ci` when missing), or `None` if npm cannot
+/// provide it; optimisation is then skipped. Debian's binaryen (wasm-opt 108)
+/// is not used: it accepts current wasm-bindgen output but breaks its externref
+/// table, and the page then fails in `WebAssembly.Table.set()` at start-up.
+pub fn wasm_opt() -> Option<Command> {
+    let dir = util::root().join("xtask/npm");
+    let script = dir.join("node_modules/binaryen/bin/wasm-opt");
+    if !script.is_file() {
+        println!(
+            "installing binaryen (wasm-opt) with npm in {}",
+            dir.display()
+        );
+        let mut npm = Command::new("npm");
+        npm.args(["ci", "--no-audit", "--no-fund"])
+            .current_dir(&dir);
+        if let Err(err) = util::run(&mut npm) {
+            println!("note: could not install binaryen ({err}); skipping wasm-opt");
+            return None;
+        }
     }
-    println!("wasm-opt not found; trying to install binaryen with apt");
-    if let Err(err) = apt_install(&["binaryen"]) {
-        println!("note: could not install binaryen ({err}); skipping wasm-opt");
-        return false;
-    }
-    let ok = util::has_program("wasm-opt", "--version");
-    if !ok {
-        println!("note: wasm-opt still unavailable; skipping it");
-    }
-    ok
+    let mut cmd = Command::new("node");
+    cmd.arg(script);
+    Some(cmd)
 }
 
 /// Runs `npm install` in `dir` unless `node_modules/playwright-core` exists.

@@ -51,8 +51,3 @@ pub fn output(cmd: &mut Command) -> Option<String> {
         .success()
         .then(|| String::from_utf8_lossy(&out.stdout).into_owned())
 }
-
-/// Whether `program` can be started (looked up on `PATH`).
-pub fn has_program(program: &str, version_arg: &str) -> bool {
-    output(Command::new(program).arg(version_arg)).is_some()
-}

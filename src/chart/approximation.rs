@@ -1,0 +1,75 @@
+//! f(theta) and its approximations: f2 (4) on [theta1, theta0], f3 on
+//! (-90 deg, theta1], with theta1 marked (the paper's Figure 3).
+
+use super::scene::Scene;
+use super::{legend, mesh, padded, Corner, DrawResult, Style, Swatch};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Draws the approximation chart.
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    scene: &Scene,
+    style: &Style,
+) -> DrawResult<DB> {
+    root.fill(&style.background())?;
+    let narrow = style.narrow(root);
+    let th0 = scene.launch.theta0_deg();
+    let (lo, hi) = scene
+        .f_exact
+        .iter()
+        .chain(&scene.f2)
+        .chain(&scene.f3)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.1), b.max(p.1))
+        });
+    let xr = scene.f_floor..th0;
+    let yr = padded(lo, hi, 0.05);
+    let mut chart = ChartBuilder::on(root)
+        .margin(style.px(10.0))
+        .x_label_area_size(style.px(if narrow { 34.0 } else { 40.0 }))
+        .y_label_area_size(style.px(if narrow { 44.0 } else { 56.0 }))
+        .build_cartesian_2d(xr, yr.clone())?;
+    mesh(&mut chart, style, narrow, "θ, deg", "f(θ)")?;
+    let (fg, muted) = (style.foreground(), style.muted());
+    let (c2, c3) = (style.analytic(), style.numeric());
+    chart.draw_series(DashedLineSeries::new(
+        [(scene.theta1, yr.start), (scene.theta1, yr.end)],
+        style.px(4.0),
+        style.px(4.0),
+        style.line(muted, 1.0),
+    ))?;
+    chart.draw_series(std::iter::once(Text::new(
+        format!(" θ1 = {:.1}°", scene.theta1),
+        (scene.theta1, yr.start + 0.5 * (yr.end - yr.start)),
+        style.font(12.0),
+    )))?;
+    chart.draw_series(LineSeries::new(
+        scene.f_exact.iter().copied(),
+        style.line(fg, 2.0),
+    ))?;
+    chart.draw_series(DashedLineSeries::new(
+        scene.f2.iter().copied(),
+        style.px(6.0),
+        style.px(4.0),
+        style.line(c2, 2.5),
+    ))?;
+    chart.draw_series(DashedLineSeries::new(
+        scene.f3.iter().copied(),
+        style.px(2.0),
+        style.px(3.0),
+        style.line(c3, 3.0),
+    ))?;
+    let entries = [
+        ("f(θ), exact (2)".to_string(), Swatch::Line(fg, 2.0)),
+        ("f2 (4) on [θ1, θ0]".to_string(), Swatch::Dashed(c2, 2.5)),
+        ("f3 (9) below θ1".to_string(), Swatch::Dotted(c3, 3.0)),
+    ];
+    legend(
+        &chart.plotting_area().strip_coord_spec(),
+        style,
+        Corner::LowerRight,
+        &entries,
+    )?;
+    root.present()
+}

@@ -1,0 +1,340 @@
+//! The drawing layer: four charts on any plotters [`DrawingBackend`] (the HTML
+//! canvas in the browser, SVG for `cargo xtask figures`), one file per chart.
+//!
+//! Colours are the Okabe-Ito palette, and every series also differs in line
+//! style (solid, dots, dashes), so no pair relies on red against green.
+//! Every size is multiplied by [`Style::scale`] (the devicePixelRatio), so a
+//! canvas whose backing store is 2x its CSS size draws crisp, not small.
+
+pub mod angle;
+pub mod approximation;
+pub mod scene;
+pub mod sweep;
+pub mod trajectory;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// The error of a drawing call.
+pub type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+
+/// Okabe-Ito: black.
+pub const BLACK_OI: RGBColor = RGBColor(0, 0, 0);
+/// Okabe-Ito: blue (RK4).
+pub const BLUE: RGBColor = RGBColor(0, 114, 178);
+/// Okabe-Ito: vermillion (the paper's analytic formulas).
+pub const VERMILLION: RGBColor = RGBColor(213, 94, 0);
+/// Okabe-Ito: bluish green (formula 12).
+pub const GREEN: RGBColor = RGBColor(0, 158, 115);
+/// Okabe-Ito: reddish purple (formula 13).
+pub const PURPLE: RGBColor = RGBColor(204, 121, 167);
+/// Okabe-Ito: sky blue (dark theme RK4).
+pub const SKY: RGBColor = RGBColor(86, 180, 233);
+/// Okabe-Ito: orange (dark theme analytic).
+pub const ORANGE: RGBColor = RGBColor(230, 159, 0);
+
+/// Colours and sizes of one rendering.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Style {
+    /// Device pixels per CSS pixel.
+    pub scale: f64,
+    /// Dark theme.
+    pub dark: bool,
+}
+
+impl Default for Style {
+    fn default() -> Self {
+        Style {
+            scale: 1.0,
+            dark: false,
+        }
+    }
+}
+
+impl Style {
+    /// `css_px` CSS pixels in device pixels.
+    pub fn px(&self, css_px: f64) -> u32 {
+        (css_px * self.scale).round().max(1.0) as u32
+    }
+    /// Background.
+    pub fn background(&self) -> RGBColor {
+        if self.dark {
+            RGBColor(24, 26, 31)
+        } else {
+            RGBColor(255, 255, 255)
+        }
+    }
+    /// Text and axes.
+    pub fn foreground(&self) -> RGBColor {
+        if self.dark {
+            RGBColor(230, 232, 236)
+        } else {
+            RGBColor(20, 22, 26)
+        }
+    }
+    /// Secondary text and reference lines (contrast >= 4.5:1 on the background).
+    pub fn muted(&self) -> RGBColor {
+        if self.dark {
+            RGBColor(170, 176, 186)
+        } else {
+            RGBColor(85, 90, 100)
+        }
+    }
+    /// Grid lines.
+    pub fn grid(&self) -> RGBColor {
+        if self.dark {
+            RGBColor(58, 62, 70)
+        } else {
+            RGBColor(226, 229, 234)
+        }
+    }
+    /// The reference (exact / RK4 line).
+    pub fn numeric(&self) -> RGBColor {
+        if self.dark {
+            SKY
+        } else {
+            BLUE
+        }
+    }
+    /// The paper's formulas.
+    pub fn analytic(&self) -> RGBColor {
+        if self.dark {
+            ORANGE
+        } else {
+            VERMILLION
+        }
+    }
+    /// The exact quadrature.
+    pub fn exact(&self) -> RGBColor {
+        self.foreground()
+    }
+    /// A text style of `size` CSS px.
+    pub fn font(&self, size: f64) -> TextStyle<'static> {
+        ("sans-serif", size * self.scale)
+            .into_font()
+            .color(&self.foreground())
+    }
+    /// A line of `width` CSS px.
+    pub fn line(&self, color: RGBColor, width: f64) -> ShapeStyle {
+        ShapeStyle {
+            color: color.to_rgba(),
+            filled: false,
+            stroke_width: self.px(width),
+        }
+    }
+    /// Whether the area is narrow (under 480 CSS px): fewer ticks, smaller type.
+    pub fn narrow<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> bool {
+        (root.dim_in_pixel().0 as f64) < 480.0 * self.scale
+    }
+}
+
+/// Axis ranges with a margin, never empty.
+pub fn padded(lo: f64, hi: f64, frac: f64) -> std::ops::Range<f64> {
+    let (lo, hi) = if lo.is_finite() && hi.is_finite() && hi > lo {
+        (lo, hi)
+    } else {
+        (0.0, 1.0)
+    };
+    let pad = (hi - lo) * frac;
+    (lo - pad)..(hi + pad)
+}
+
+/// Keeps the points inside `y >= floor`, cutting the polyline where it crosses.
+pub fn clip_below(points: &[(f64, f64)], floor: f64) -> Vec<(f64, f64)> {
+    let mut out = Vec::with_capacity(points.len());
+    for w in points.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if a.1 >= floor {
+            out.push(a);
+            if b.1 < floor {
+                let s = (a.1 - floor) / (a.1 - b.1);
+                out.push((a.0 + s * (b.0 - a.0), floor));
+                return out;
+            }
+        }
+    }
+    if let Some(&last) = points.last() {
+        if last.1 >= floor {
+            out.push(last);
+        }
+    }
+    out
+}
+
+/// Draws the mesh with axis descriptions and returns nothing; shared by all charts.
+pub fn mesh<'a, DB: DrawingBackend + 'a, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    style: &Style,
+    narrow: bool,
+    x_desc: &str,
+    y_desc: &str,
+) -> DrawResult<DB>
+where
+    X: plotters::coord::ranged1d::Ranged<ValueType = f64>
+        + plotters::coord::ranged1d::ValueFormatter<f64>,
+    Y: plotters::coord::ranged1d::Ranged<ValueType = f64>
+        + plotters::coord::ranged1d::ValueFormatter<f64>,
+{
+    let fmt = |v: &f64| short(*v);
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .x_labels(if narrow { 5 } else { 8 })
+        .y_labels(if narrow { 5 } else { 7 })
+        .x_label_formatter(&fmt)
+        .y_label_formatter(&fmt)
+        .label_style(style.font(if narrow { 11.0 } else { 12.0 }))
+        .axis_desc_style(style.font(if narrow { 12.0 } else { 13.0 }))
+        .axis_style(style.line(style.muted(), 1.0))
+        .bold_line_style(style.line(style.grid(), 1.0))
+        .light_line_style(TRANSPARENT)
+        .set_all_tick_mark_size(style.px(4.0))
+        .draw()
+}
+
+/// A tick label: no trailing zeros, at most 4 significant digits.
+pub fn short(v: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    let a = v.abs();
+    let s = if !(1e-3..1e5).contains(&a) {
+        format!("{v:.1e}")
+    } else if a >= 100.0 {
+        format!("{v:.0}")
+    } else if a >= 10.0 {
+        format!("{v:.1}")
+    } else if a >= 1.0 {
+        format!("{v:.2}")
+    } else {
+        format!("{v:.3}")
+    };
+    if s.contains('.') && !s.contains('e') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+/// How a legend entry's sample is drawn.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Swatch {
+    /// A solid line of this colour and width (CSS px).
+    Line(RGBColor, f64),
+    /// A dashed line.
+    Dashed(RGBColor, f64),
+    /// A dotted line (short dashes).
+    Dotted(RGBColor, f64),
+    /// Three dots.
+    Dots(RGBColor),
+    /// A filled triangle.
+    Triangle(RGBColor),
+    /// A cross.
+    Cross(RGBColor),
+}
+
+/// A corner of the plotting area.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Corner {
+    /// Top left.
+    UpperLeft,
+    /// Top right.
+    UpperRight,
+    /// Bottom left.
+    LowerLeft,
+    /// Bottom right.
+    LowerRight,
+}
+
+/// Draws a legend box in a corner of `area` (the chart's plotting area in pixel
+/// coordinates, from `chart.plotting_area().strip_coord_spec()`).
+///
+/// plotters' own `configure_series_labels` sizes its box with a font lookup
+/// that, on wasm32, appends a styled `<span>` to the document per label (a
+/// forced layout, and blocked by a strict CSP); this one asks the backend.
+pub fn legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    style: &Style,
+    corner: Corner,
+    entries: &[(String, Swatch)],
+) -> DrawResult<DB> {
+    let font = style.font(12.0);
+    let s = style.scale;
+    let (pad, swatch_w, gap) = ((6.0 * s) as i32, (22.0 * s) as i32, (6.0 * s) as i32);
+    let row_h = (17.0 * s) as i32;
+    let mut text_w = 0;
+    for (label, _) in entries {
+        text_w = text_w.max(area.estimate_text_size(label, &font)?.0 as i32);
+    }
+    let w = 2 * pad + swatch_w + gap + text_w;
+    let h = 2 * pad + row_h * entries.len() as i32;
+    let (aw, ah) = area.dim_in_pixel();
+    let (aw, ah) = (aw as i32, ah as i32);
+    let margin = (8.0 * s) as i32;
+    let x0 = match corner {
+        Corner::UpperLeft | Corner::LowerLeft => margin,
+        _ => aw - w - margin,
+    };
+    let y0 = match corner {
+        Corner::UpperLeft | Corner::UpperRight => margin,
+        _ => ah - h - margin,
+    };
+    area.draw(&Rectangle::new(
+        [(x0, y0), (x0 + w, y0 + h)],
+        style.background().mix(0.9).filled(),
+    ))?;
+    area.draw(&Rectangle::new(
+        [(x0, y0), (x0 + w, y0 + h)],
+        style.line(style.muted(), 1.0),
+    ))?;
+    for (i, (label, swatch)) in entries.iter().enumerate() {
+        let cy = y0 + pad + row_h * i as i32 + row_h / 2;
+        let (sx0, sx1) = (x0 + pad, x0 + pad + swatch_w);
+        let dash = |color: RGBColor, width: f64, on: i32, off: i32| -> DrawResult<DB> {
+            let mut x = sx0;
+            while x < sx1 {
+                let end = (x + on).min(sx1);
+                area.draw(&PathElement::new(
+                    vec![(x, cy), (end, cy)],
+                    style.line(color, width),
+                ))?;
+                x = end + off;
+            }
+            Ok(())
+        };
+        match *swatch {
+            Swatch::Line(c, w) => area.draw(&PathElement::new(
+                vec![(sx0, cy), (sx1, cy)],
+                style.line(c, w),
+            ))?,
+            Swatch::Dashed(c, w) => dash(c, w, (6.0 * s) as i32, (4.0 * s) as i32)?,
+            Swatch::Dotted(c, w) => dash(c, w, (2.0 * s).max(1.0) as i32, (3.0 * s) as i32)?,
+            Swatch::Dots(c) => {
+                for k in 0..3 {
+                    let x = sx0 + (3.0 * s) as i32 + k * (8.0 * s) as i32;
+                    area.draw(&Circle::new((x, cy), style.px(2.5), c.filled()))?;
+                }
+            }
+            Swatch::Triangle(c) => area.draw(&TriangleMarker::new(
+                ((sx0 + sx1) / 2, cy),
+                style.px(5.0) as i32,
+                c.filled(),
+            ))?,
+            Swatch::Cross(c) => area.draw(&Cross::new(
+                ((sx0 + sx1) / 2, cy),
+                style.px(5.0) as i32,
+                style.line(c, 2.0),
+            ))?,
+        }
+        area.draw(&Text::new(
+            label.clone(),
+            (sx1 + gap, cy),
+            font.clone().pos(plotters::style::text_anchor::Pos::new(
+                plotters::style::text_anchor::HPos::Left,
+                plotters::style::text_anchor::VPos::Center,
+            )),
+        ))?;
+    }
+    Ok(())
+}

@@ -1,0 +1,90 @@
+//! x_as(theta0) over 0-90 deg by the quadrature, (11), (12) and (13), with the
+//! current theta0 marked (the paper's Figures 5-7).
+
+use super::scene::{Scene, Sweep};
+use super::{legend, mesh, padded, Corner, DrawResult, Style, Swatch, GREEN, PURPLE};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Draws the sweep chart.
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    sweep: &Sweep,
+    scene: &Scene,
+    style: &Style,
+) -> DrawResult<DB> {
+    root.fill(&style.background())?;
+    let narrow = style.narrow(root);
+    let hi = sweep
+        .exact
+        .iter()
+        .chain(&sweep.analytic)
+        .chain(&sweep.formula12)
+        .chain(&sweep.formula13)
+        .fold(0.0f64, |m, p| m.max(p.1));
+    let lo = sweep
+        .formula13
+        .iter()
+        .fold(0.0f64, |m, p| m.min(p.1))
+        .max(-0.5 * hi);
+    let mut chart = ChartBuilder::on(root)
+        .margin(style.px(10.0))
+        .x_label_area_size(style.px(if narrow { 34.0 } else { 40.0 }))
+        .y_label_area_size(style.px(if narrow { 44.0 } else { 56.0 }))
+        .build_cartesian_2d(0.0..90.0, padded(lo, hi, 0.06))?;
+    mesh(&mut chart, style, narrow, "θ0, deg", "x_as, m")?;
+    let (fg, ana, muted) = (style.foreground(), style.analytic(), style.muted());
+    let th0 = scene.launch.theta0_deg();
+    chart.draw_series(LineSeries::new(
+        [(th0, lo), (th0, hi * 1.03)],
+        style.line(muted, 1.0),
+    ))?;
+    chart.draw_series(LineSeries::new(
+        sweep.exact.iter().copied(),
+        style.line(fg, 2.5),
+    ))?;
+    chart.draw_series(DashedLineSeries::new(
+        sweep.formula12.iter().copied(),
+        style.px(7.0),
+        style.px(4.0),
+        style.line(GREEN, 2.0),
+    ))?;
+    chart.draw_series(DashedLineSeries::new(
+        sweep.formula13.iter().copied(),
+        style.px(2.0),
+        style.px(4.0),
+        style.line(PURPLE, 2.5),
+    ))?;
+    let dot = style.px(if narrow { 2.0 } else { 2.5 });
+    chart.draw_series(
+        sweep
+            .analytic
+            .iter()
+            .step_by(2)
+            .map(|&p| Circle::new(p, dot, ana.filled())),
+    )?;
+    let (x11, _, x_ex) = scene.asymptote;
+    chart.draw_series(std::iter::once(Circle::new(
+        (th0, x_ex),
+        style.px(5.0),
+        style.line(fg, 2.0),
+    )))?;
+    chart.draw_series(std::iter::once(Text::new(
+        format!(" θ0 = {th0:.1}°: {x11:.1} m"),
+        (th0, hi * 1.03),
+        style.font(11.0),
+    )))?;
+    let entries = [
+        ("exact (3)".to_string(), Swatch::Line(fg, 2.5)),
+        ("formula (11)".to_string(), Swatch::Dots(ana)),
+        ("formula (12)".to_string(), Swatch::Dashed(GREEN, 2.0)),
+        ("formula (13)".to_string(), Swatch::Dotted(PURPLE, 2.5)),
+    ];
+    legend(
+        &chart.plotting_area().strip_coord_spec(),
+        style,
+        Corner::LowerLeft,
+        &entries,
+    )?;
+    root.present()
+}

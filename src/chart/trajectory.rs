@@ -1,0 +1,148 @@
+//! y(x): RK4 as a solid line, the analytic solution (10) as dots (as in the
+//! paper's Figures 2 and 4), the vertical asymptote, the ground, the apex and
+//! the impact; optionally the vacuum parabola and the Figure 2 angles.
+
+use super::scene::Scene;
+use super::{clip_below, legend, mesh, Corner, DrawResult, Style, Swatch};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Draws the trajectory chart.
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    scene: &Scene,
+    style: &Style,
+) -> DrawResult<DB> {
+    root.fill(&style.background())?;
+    let narrow = style.narrow(root);
+    let (x11, x_rk4, _) = scene.asymptote;
+    let mut x_max = x11.max(x_rk4);
+    let mut y_max = scene.apex.y;
+    for c in &scene.compare {
+        let top = c.numeric.iter().fold(0.0f64, |m, p| m.max(p.1));
+        y_max = y_max.max(top);
+        x_max = x_max.max(c.numeric.last().map_or(0.0, |p| p.0));
+    }
+    if !scene.vacuum.is_empty() {
+        y_max = y_max.max(scene.vacuum.iter().fold(0.0f64, |m, p| m.max(p.1)));
+    }
+    // Show a stretch below the ground so the approach to the asymptote is visible.
+    let y_min = -0.45 * y_max.max(0.25 * x_max);
+    let xr = 0.0..x_max * 1.06;
+    // Headroom above the apex for the legend (upper left).
+    let yr = y_min..y_max * 1.75;
+    let mut chart = ChartBuilder::on(root)
+        .margin(style.px(10.0))
+        .x_label_area_size(style.px(if narrow { 34.0 } else { 40.0 }))
+        .y_label_area_size(style.px(if narrow { 44.0 } else { 56.0 }))
+        .build_cartesian_2d(xr.clone(), yr.clone())?;
+    mesh(&mut chart, style, narrow, "x, m", "y, m")?;
+
+    let muted = style.muted();
+    chart.draw_series(LineSeries::new(
+        [(xr.start, 0.0), (xr.end, 0.0)],
+        style.line(muted, 1.0),
+    ))?;
+
+    let floor = yr.start;
+    let num = style.numeric();
+    let ana = style.analytic();
+    let dot = style.px(if narrow { 2.0 } else { 2.5 });
+    for c in &scene.compare {
+        chart.draw_series(LineSeries::new(
+            clip_below(&c.numeric, floor),
+            style.line(muted, 1.5),
+        ))?;
+        chart.draw_series(
+            c.analytic
+                .iter()
+                .filter(|p| p.1 >= floor)
+                .map(|&p| Circle::new(p, dot, ana.mix(0.8).filled())),
+        )?;
+        if let Some(&(x, y)) = c.numeric.iter().max_by(|a, b| a.1.total_cmp(&b.1)) {
+            chart.draw_series(std::iter::once(Text::new(
+                format!("{:.0}°", c.theta0),
+                (x, y),
+                style.font(11.0).color(&muted),
+            )))?;
+        }
+    }
+    if !scene.vacuum.is_empty() {
+        chart.draw_series(DashedLineSeries::new(
+            clip_below(&scene.vacuum, floor),
+            style.px(6.0),
+            style.px(4.0),
+            style.line(muted, 1.5),
+        ))?;
+    }
+    chart.draw_series(LineSeries::new(
+        clip_below(&scene.main.numeric, floor),
+        style.line(num, 2.5),
+    ))?;
+    chart.draw_series(
+        scene
+            .main
+            .analytic
+            .iter()
+            .filter(|p| p.1 >= floor)
+            .map(|&p| Circle::new(p, dot, ana.filled())),
+    )?;
+
+    // The asymptote by (11), labelled with its value.
+    chart.draw_series(DashedLineSeries::new(
+        [(x11, yr.start), (x11, yr.end)],
+        style.px(8.0),
+        style.px(4.0),
+        style.line(style.foreground(), 1.5),
+    ))?;
+    let label = format!("x_as = {x11:.1} m (11)");
+    let font = style.font(if narrow { 11.0 } else { 12.0 });
+    let (tw, _) = root.estimate_text_size(&label, &font).unwrap_or((0, 0));
+    let plot_px = chart.plotting_area().dim_in_pixel().0.max(1) as f64;
+    let span = xr.end - xr.start;
+    let tx = (x11 - (tw as f64 + style.px(6.0) as f64) / plot_px * span).max(xr.start);
+    chart.draw_series(std::iter::once(Text::new(
+        label,
+        (tx, yr.end - 0.04 * (yr.end - yr.start)),
+        font,
+    )))?;
+
+    // Apex (triangle) and impact (cross), RK4.
+    let fg = style.foreground();
+    let marker = style.px(6.0) as i32;
+    chart.draw_series(std::iter::once(TriangleMarker::new(
+        (scene.apex.x, scene.apex.y),
+        marker,
+        fg.filled(),
+    )))?;
+    chart.draw_series(std::iter::once(Cross::new(
+        (scene.impact_x, 0.0),
+        marker,
+        style.line(fg, 2.0),
+    )))?;
+    let mut entries = vec![
+        ("RK4".to_string(), Swatch::Line(num, 2.5)),
+        ("analytic (10)".to_string(), Swatch::Dots(ana)),
+        (
+            format!("apex H = {:.1} m", scene.apex.y),
+            Swatch::Triangle(fg),
+        ),
+        (
+            format!("impact L = {:.1} m", scene.impact_x),
+            Swatch::Cross(fg),
+        ),
+    ];
+    if !scene.vacuum.is_empty() {
+        entries.push(("vacuum parabola".into(), Swatch::Dashed(muted, 1.5)));
+    }
+    if !scene.compare.is_empty() {
+        entries.push(("θ0 = 20°, 50°, 80°".into(), Swatch::Line(muted, 1.5)));
+    }
+    legend(
+        &chart.plotting_area().strip_coord_spec(),
+        style,
+        Corner::UpperLeft,
+        &entries,
+    )?;
+    root.present()
+}

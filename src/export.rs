@@ -1,0 +1,59 @@
+//! Data export for lab reports: the trajectory as CSV.
+
+use crate::solution::Models;
+use std::fmt::Write;
+
+/// The CSV header: RK4 columns, then the analytic model at the same theta.
+pub const CSV_HEADER: &str =
+    "t_s,x_m,y_m,V_m_per_s,theta_deg,analytic_x_m,analytic_y_m,analytic_t_s";
+
+/// The RK4 trajectory, one row per step, with the analytic (10) x, y, t at the
+/// same theta. One header line, then only numbers.
+///
+/// # Examples
+/// ```
+/// use projectile_widget::{export::trajectory_csv, physics::Launch, solution::Models};
+/// let csv = trajectory_csv(&Models::new(&Launch::figure_4()));
+/// assert!(csv.lines().count() > 200);
+/// assert!(csv.starts_with("t_s,x_m"));
+/// ```
+pub fn trajectory_csv(models: &Models) -> String {
+    let samples = &models.numeric.samples;
+    let mut out = String::with_capacity(96 * (samples.len() + 1));
+    out.push_str(CSV_HEADER);
+    out.push('\n');
+    for s in samples {
+        let a = models.analytic.state(s.theta);
+        // Writing to a String cannot fail.
+        let _ = writeln!(
+            out,
+            "{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}",
+            s.t,
+            s.x,
+            s.y,
+            s.v,
+            s.theta.to_degrees(),
+            a[0],
+            a[1],
+            a[2]
+        );
+    }
+    out
+}
+
+/// The download name, e.g. `trajectory-v0-120-theta0-45.csv`.
+pub fn csv_file_name(models: &Models) -> String {
+    let l = &models.launch;
+    format!(
+        "trajectory-v0-{}-theta0-{}.csv",
+        compact(l.v0()),
+        compact(l.theta0_deg())
+    )
+}
+
+fn compact(v: f64) -> String {
+    let s = format!("{v:.3}");
+    s.trim_end_matches('0')
+        .trim_end_matches('.')
+        .replace('.', "_")
+}
