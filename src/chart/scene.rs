@@ -49,7 +49,7 @@ impl Curve {
 
 /// `n` samples evenly spaced in normalised arc length (x and y each scaled by
 /// their span), so dots are spread evenly along the drawn curve.
-fn spaced(samples: &[Sample], n: usize) -> impl Iterator<Item = &Sample> {
+pub fn spaced(samples: &[Sample], n: usize) -> impl Iterator<Item = &Sample> {
     let (x0, x1) = span(samples.iter().map(|s| s.x));
     let (y0, y1) = span(samples.iter().map(|s| s.y.max(-(x1 - x0))));
     let (sx, sy) = (1.0 / (x1 - x0).max(1e-300), 1.0 / (y1 - y0).max(1e-300));
@@ -238,5 +238,133 @@ impl Scene {
             theta1,
             f_floor,
         }
+    }
+}
+
+/// A probed point: the RK4 state at a slope angle, and the analytic (10) x, y, t there.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Probe {
+    /// Time, s.
+    pub t: f64,
+    /// x, m.
+    pub x: f64,
+    /// y, m.
+    pub y: f64,
+    /// Speed, m/s.
+    pub v: f64,
+    /// Slope angle, degrees.
+    pub theta: f64,
+    /// The analytic model at the same theta.
+    pub analytic: Point,
+}
+
+/// The RK4 state at slope angle `theta_deg`, linearly interpolated between the
+/// two steps around it (theta decreases monotonically along the flight), and
+/// clamped to the integrated flight.
+pub fn probe(models: &Models, theta_deg: f64) -> Option<Probe> {
+    let s = &models.numeric.samples;
+    let (first, last) = (s.first()?, s.last()?);
+    let th = theta_deg.to_radians().clamp(last.theta, first.theta);
+    let i = s.partition_point(|p| p.theta > th).clamp(1, s.len() - 1);
+    let (a, b) = (&s[i - 1], &s[i]);
+    let w = if a.theta == b.theta {
+        0.0
+    } else {
+        (a.theta - th) / (a.theta - b.theta)
+    };
+    let lerp = |p: f64, q: f64| p + w * (q - p);
+    let an = models.analytic.state(th);
+    Some(Probe {
+        t: lerp(a.t, b.t),
+        x: lerp(a.x, b.x),
+        y: lerp(a.y, b.y),
+        v: lerp(a.v, b.v),
+        theta: th.to_degrees(),
+        analytic: Point {
+            x: an[0],
+            y: an[1],
+            t: an[2],
+        },
+    })
+}
+
+/// One row of the data-table view.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Row {
+    /// s
+    pub t: f64,
+    /// m
+    pub x: f64,
+    /// m
+    pub y: f64,
+    /// m/s
+    pub v: f64,
+    /// degrees
+    pub theta: f64,
+    /// m, by (10)
+    pub analytic_x: f64,
+    /// m, by (10)
+    pub analytic_y: f64,
+    /// s, by (10)
+    pub analytic_t: f64,
+}
+
+/// `n` rows evenly spaced along the drawn RK4 trajectory.
+pub fn rows(models: &Models, n: usize) -> Vec<Row> {
+    spaced(&models.numeric.samples, n.clamp(2, 1000))
+        .map(|s| {
+            let a = models.analytic.state(s.theta);
+            Row {
+                t: s.t,
+                x: s.x,
+                y: s.y,
+                v: s.v,
+                theta: s.theta.to_degrees(),
+                analytic_x: a[0],
+                analytic_y: a[1],
+                analytic_t: a[2],
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn probe_interpolates_and_clamps() {
+        let m = Models::new(&Launch::figure_4());
+        let apex = probe(&m, 0.0).unwrap();
+        assert!((apex.y - m.numeric.apex.y).abs() < 1e-3, "{apex:?}");
+        assert!((apex.analytic.y - m.analytic.apex().y).abs() < 1e-9);
+        let top = probe(&m, 80.0).unwrap();
+        assert_eq!((top.x, top.y, top.t), (0.0, 0.0, 0.0));
+    }
+
+    #[test]
+    fn rows_span_the_flight() {
+        let m = Models::new(&Launch::figure_4());
+        let r = rows(&m, 25);
+        assert!((20..=26).contains(&r.len()), "{}", r.len());
+        assert!(r.windows(2).all(|w| w[1].t > w[0].t && w[1].x > w[0].x));
+    }
+
+    #[test]
+    fn scene_has_every_series() {
+        let m = Models::new(&Launch::figure_4());
+        let s = Scene::new(
+            &m,
+            Overlays {
+                vacuum: true,
+                compare: true,
+            },
+        );
+        assert_eq!(s.compare.len(), 3);
+        assert!(!s.vacuum.is_empty() && !s.f2.is_empty() && !s.f3.is_empty());
+        assert!((50..=70).contains(&s.main.analytic.len()));
+        let sweep = Sweep::new(&m.launch);
+        assert_eq!(sweep.exact.len(), SWEEP_POINTS);
+        assert!(sweep.fits(&m.launch));
     }
 }

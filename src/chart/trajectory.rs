@@ -2,17 +2,46 @@
 //! paper's Figures 2 and 4), the vertical asymptote, the ground, the apex and
 //! the impact; optionally the vacuum parabola and the Figure 2 angles.
 
-use super::scene::Scene;
-use super::{clip_below, legend, mesh, Corner, DrawResult, Style, Swatch};
+use super::scene::{Probe, Scene};
+use crate::physics::numeric::Sample;
+use std::ops::Range;
+
+/// Where the plotting area sits on the canvas, to map a pointer back to data.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frame {
+    /// Plotting area, backing-store pixels.
+    pub px: Range<i32>,
+    /// Plotting area, backing-store pixels (top to bottom).
+    pub py: Range<i32>,
+    /// Data range of x, m.
+    pub x: Range<f64>,
+    /// Data range of y, m.
+    pub y: Range<f64>,
+}
+
+impl Frame {
+    /// Pixel to data coordinates.
+    pub fn to_data(&self, px: f64, py: f64) -> (f64, f64) {
+        let fx = (px - self.px.start as f64) / (self.px.end - self.px.start).max(1) as f64;
+        let fy = (py - self.py.start as f64) / (self.py.end - self.py.start).max(1) as f64;
+        (
+            self.x.start + fx * (self.x.end - self.x.start),
+            self.y.end - fy * (self.y.end - self.y.start),
+        )
+    }
+}
+use super::{clip_below, legend, mesh, Corner, Style, Swatch};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-/// Draws the trajectory chart.
+/// Draws the trajectory chart, with the probe marker if given, and returns
+/// where the plotting area is.
 pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     scene: &Scene,
+    probe: Option<&Probe>,
     style: &Style,
-) -> DrawResult<DB> {
+) -> Result<Frame, DrawingAreaErrorKind<DB::ErrorType>> {
     root.fill(&style.background())?;
     let narrow = style.narrow(root);
     let (x11, x_rk4, _) = scene.asymptote;
@@ -120,6 +149,20 @@ pub fn draw<DB: DrawingBackend>(
         marker,
         style.line(fg, 2.0),
     )))?;
+    if let Some(p) = probe {
+        let r = style.px(7.0);
+        chart.draw_series([
+            Circle::new((p.x, p.y), r, style.line(fg, 2.0)),
+            Circle::new((p.analytic.x, p.analytic.y), style.px(3.0), ana.filled()),
+        ])?;
+    }
+    let (px, py) = chart.plotting_area().get_pixel_range();
+    let frame = Frame {
+        px,
+        py,
+        x: xr.clone(),
+        y: yr.clone(),
+    };
     let mut entries = vec![
         ("RK4".to_string(), Swatch::Line(num, 2.5)),
         ("analytic (10)".to_string(), Swatch::Dots(ana)),
@@ -144,5 +187,22 @@ pub fn draw<DB: DrawingBackend>(
         Corner::UpperLeft,
         &entries,
     )?;
-    root.present()
+    root.present()?;
+    Ok(frame)
+}
+
+/// The theta (degrees) of the RK4 sample nearest to a canvas pixel.
+pub fn nearest_theta(samples: &[Sample], frame: &Frame, px: f64, py: f64) -> Option<f64> {
+    let sx = (frame.px.end - frame.px.start).max(1) as f64 / (frame.x.end - frame.x.start);
+    let sy = (frame.py.end - frame.py.start).max(1) as f64 / (frame.y.end - frame.y.start);
+    let (x, y) = frame.to_data(px, py);
+    samples
+        .iter()
+        .filter(|s| s.y >= frame.y.start)
+        .min_by(|a, b| {
+            let da = ((a.x - x) * sx).hypot((a.y - y) * sy);
+            let db = ((b.x - x) * sx).hypot((b.y - y) * sy);
+            da.total_cmp(&db)
+        })
+        .map(|s| s.theta.to_degrees())
 }

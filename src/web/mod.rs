@@ -16,7 +16,8 @@
 
 mod canvas;
 
-use crate::chart::scene::{Overlays, Scene, Sweep};
+use crate::chart::scene::{probe, rows, Overlays, Scene, Sweep};
+use crate::chart::trajectory::{nearest_theta, Frame};
 use crate::chart::{angle, approximation, sweep, trajectory, Style};
 use crate::export::{csv_file_name, trajectory_csv};
 use crate::physics::Launch;
@@ -125,6 +126,8 @@ pub struct Widget {
     models: Option<Models>,
     scene: Option<Scene>,
     sweep: Option<Sweep>,
+    probe_theta: Option<f64>,
+    frame: Option<Frame>,
 }
 
 const CHARTS: [&str; 4] = ["trajectory", "angle", "approximation", "sweep"];
@@ -155,6 +158,8 @@ impl Widget {
             models: None,
             scene: None,
             sweep: None,
+            probe_theta: None,
+            frame: None,
         })
     }
 
@@ -198,10 +203,11 @@ impl Widget {
     ///
     /// # Errors
     /// If a canvas cannot be drawn on.
-    pub fn redraw(&self) -> Result<(), JsError> {
-        let Some(scene) = &self.scene else {
+    pub fn redraw(&mut self) -> Result<(), JsError> {
+        let (Some(scene), Some(models)) = (&self.scene, &self.models) else {
             return Ok(());
         };
+        let probed = self.probe_theta.and_then(|th| probe(models, th));
         for (i, canvas) in self.canvases.iter().enumerate() {
             let Some(canvas) = canvas else { continue };
             if canvas.width() == 0 || canvas.height() == 0 {
@@ -211,7 +217,9 @@ impl Widget {
                 .ok_or_else(|| JsError::new(&format!("{} canvas has no 2D context", CHARTS[i])))?;
             let root = backend.into_drawing_area();
             let drawn = match i {
-                0 => trajectory::draw(&root, scene, &self.style),
+                0 => trajectory::draw(&root, scene, probed.as_ref(), &self.style).map(|f| {
+                    self.frame = Some(f);
+                }),
                 1 => angle::draw(&root, scene, &self.style),
                 2 => approximation::draw(&root, scene, &self.style),
                 _ => match &self.sweep {
@@ -222,6 +230,45 @@ impl Widget {
             drawn.map_err(|e| JsError::new(&format!("{} chart: {e}", CHARTS[i])))?;
         }
         Ok(())
+    }
+
+    /// The RK4 state and the analytic x, y, t at slope angle `theta_deg`
+    /// (clamped to the flight), marked on the trajectory chart; `undefined`
+    /// clears the probe.
+    ///
+    /// # Errors
+    /// If the chart cannot be redrawn.
+    pub fn probe(&mut self, theta_deg: Option<f64>) -> Result<JsValue, JsError> {
+        self.probe_theta = theta_deg.filter(|t| t.is_finite());
+        self.redraw()?;
+        let point = match (&self.models, self.probe_theta) {
+            (Some(m), Some(th)) => probe(m, th),
+            _ => None,
+        };
+        match point {
+            Some(p) => serde_wasm_bindgen::to_value(&p).map_err(|e| JsError::new(&e.to_string())),
+            None => Ok(JsValue::UNDEFINED),
+        }
+    }
+
+    /// The slope angle (degrees) of the RK4 point nearest to backing-store
+    /// pixel (px, py) of the trajectory canvas.
+    pub fn probe_at(&self, px: f64, py: f64) -> Option<f64> {
+        let (m, f) = (self.models.as_ref()?, self.frame.as_ref()?);
+        if !(px.is_finite() && py.is_finite()) {
+            return None;
+        }
+        nearest_theta(&m.numeric.samples, f, px, py)
+    }
+
+    /// `n` points evenly spaced along the RK4 trajectory, with the analytic
+    /// x, y, t at the same theta: `[{t, x, y, v, theta, analytic_x, analytic_y, analytic_t}]`.
+    ///
+    /// # Errors
+    /// Never in practice (serialisation of plain numbers).
+    pub fn points(&self, n: usize) -> Result<JsValue, JsError> {
+        let r = self.models.as_ref().map(|m| rows(m, n)).unwrap_or_default();
+        serde_wasm_bindgen::to_value(&r).map_err(|e| JsError::new(&e.to_string()))
     }
 
     /// The current trajectory as CSV (see `crate::export`).

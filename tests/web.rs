@@ -1,0 +1,239 @@
+//! Browser tests (wasm-bindgen-test in headless Chromium, run by `cargo xtask test`).
+//! Thin on purpose: the physics is tested natively; here we check that the
+//! boundary converts faithfully and that every chart really draws on a canvas.
+#![cfg(target_arch = "wasm32")]
+
+use js_sys::{Array, Error, Object, Reflect};
+use projectile_widget::web::{solve, Widget};
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::*;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+const CHARTS: [&str; 4] = ["trajectory", "angle", "approximation", "sweep"];
+
+fn obj(pairs: &[(&str, JsValue)]) -> JsValue {
+    let o = Object::new();
+    for (k, v) in pairs {
+        Reflect::set(&o, &JsValue::from_str(k), v).expect("setting a property on a fresh object");
+    }
+    o.into()
+}
+
+fn launch(v0: f64, theta0: f64) -> JsValue {
+    obj(&[
+        ("v0", v0.into()),
+        ("theta0", theta0.into()),
+        ("k", 0.000625.into()),
+        ("g", 9.81.into()),
+    ])
+}
+
+fn get(v: &JsValue, path: &str) -> JsValue {
+    path.split('.').fold(v.clone(), |o, k| {
+        Reflect::get(&o, &JsValue::from_str(k)).expect("reading a property")
+    })
+}
+
+fn num(v: &JsValue, path: &str) -> f64 {
+    get(v, path)
+        .as_f64()
+        .unwrap_or_else(|| panic!("{path} is not a number"))
+}
+
+fn canvas(w: u32, h: u32) -> HtmlCanvasElement {
+    let doc = web_sys::window()
+        .and_then(|w| w.document())
+        .expect("a document");
+    let c: HtmlCanvasElement = doc
+        .create_element("canvas")
+        .expect("create canvas")
+        .dyn_into()
+        .expect("a canvas element");
+    c.set_width(w);
+    c.set_height(h);
+    doc.body()
+        .expect("a body")
+        .append_child(&c)
+        .expect("append");
+    c
+}
+
+fn pixels(c: &HtmlCanvasElement) -> Vec<u8> {
+    let ctx: CanvasRenderingContext2d = c
+        .get_context("2d")
+        .expect("get_context")
+        .expect("a 2d context")
+        .dyn_into()
+        .expect("a 2d context");
+    ctx.get_image_data(0.0, 0.0, c.width() as f64, c.height() as f64)
+        .expect("image data")
+        .data()
+        .to_vec()
+}
+
+/// Pixels that are not the (white) background.
+fn inked(p: &[u8]) -> usize {
+    p.chunks(4)
+        .filter(|c| c[3] > 0 && (c[0] < 240 || c[1] < 240 || c[2] < 240))
+        .count()
+}
+
+#[wasm_bindgen_test]
+fn solve_returns_the_schema_and_the_native_numbers() {
+    let s = solve(launch(120.0, 45.0)).expect("Figure 4 solves");
+    for key in ["params", "asymptote", "apex", "impact", "at", "working"] {
+        assert!(get(&s, key).is_object(), "missing {key}");
+    }
+    for path in [
+        "asymptote.analytic",
+        "asymptote.numeric",
+        "asymptote.exact",
+        "asymptote.formula12",
+        "asymptote.formula13",
+        "apex.analytic.y",
+        "apex.numeric.x",
+        "apex.exact.t",
+        "impact.analytic.theta",
+        "impact.numeric.x",
+        "impact.exact.t",
+        "working.alpha1",
+        "working.b3.im",
+    ] {
+        assert!(num(&s, path).is_finite(), "{path}");
+    }
+    // The same Rust code, called directly (no JS boundary) ...
+    let direct =
+        projectile_widget::solution::solve(120.0, 45.0, 0.000625, 9.81, &[]).expect("solves");
+    assert_eq!(num(&s, "asymptote.exact"), direct.asymptote.exact);
+    assert_eq!(num(&s, "impact.numeric.x"), direct.impact.numeric.x);
+    // ... and the values `cargo run --example solve -- 120 45 0.000625 9.81` prints natively.
+    let close = |a: f64, b: f64| ((a - b) / b).abs() < 1e-12;
+    assert!(close(num(&s, "asymptote.exact"), 294.741_601_157_188_65));
+    assert!(close(num(&s, "asymptote.analytic"), 293.911_418_957_425_3));
+    assert!(close(num(&s, "asymptote.numeric"), 294.741_600_441_647_1));
+    assert_eq!(format!("{:.1}", num(&s, "asymptote.analytic")), "293.9");
+}
+
+#[wasm_bindgen_test]
+fn solve_at_angles() {
+    let p = launch(120.0, 45.0);
+    let at = Array::of3(&30.0.into(), &0.0.into(), &(-80.0).into());
+    Reflect::set(&p, &"at".into(), &at).expect("set at");
+    let s = solve(p).expect("solves");
+    let list: Array = get(&s, "at").dyn_into().expect("at is an array");
+    assert_eq!(list.length(), 3);
+    assert_eq!(num(&list.get(1), "theta"), 0.0);
+    assert_eq!(num(&list.get(1), "exact.y"), num(&s, "apex.exact.y"));
+}
+
+fn message(e: wasm_bindgen::JsError) -> String {
+    let v: JsValue = e.into();
+    let err: Error = v.dyn_into().expect("a JS Error");
+    String::from(err.message())
+}
+
+#[wasm_bindgen_test]
+fn invalid_input_throws_an_error_naming_the_parameter() {
+    let cases = [
+        (
+            launch(120.0, 95.0),
+            "theta0 must be in (0, 90) degrees, got 95",
+        ),
+        (launch(-5.0, 45.0), "v0 must be > 0 m/s, got -5"),
+        (launch(f64::NAN, 45.0), "v0 must be > 0 m/s, got NaN"),
+        (
+            obj(&[
+                ("v0", "abc".into()),
+                ("theta0", 45.0.into()),
+                ("k", 0.001.into()),
+            ]),
+            "v0 must be a number (m/s), got \"abc\"",
+        ),
+        (
+            obj(&[("v0", 120.0.into()), ("theta0", 45.0.into())]),
+            "k must be a number (s^2/m^2), got nothing",
+        ),
+        (
+            obj(&[
+                ("v0", 120.0.into()),
+                ("theta0", 45.0.into()),
+                ("k", 0.001.into()),
+                ("g", 0.0.into()),
+            ]),
+            "g must be > 0 m/s^2, got 0",
+        ),
+    ];
+    for (input, expected) in cases {
+        let err = solve(input).expect_err("invalid input must throw");
+        assert_eq!(message(err), expected);
+    }
+    assert!(message(solve(JsValue::from(3)).expect_err("not an object")).contains("object"));
+}
+
+#[wasm_bindgen_test]
+fn every_chart_draws_and_changes_with_a_parameter() {
+    let canvases: Vec<HtmlCanvasElement> = CHARTS.iter().map(|_| canvas(480, 360)).collect();
+    let spec = obj(&CHARTS
+        .iter()
+        .zip(&canvases)
+        .map(|(n, c)| (*n, JsValue::from(c.clone())))
+        .collect::<Vec<_>>());
+    let mut w = Widget::new(spec).expect("a widget");
+    w.set(launch(120.0, 45.0)).expect("draws");
+    let before: Vec<Vec<u8>> = canvases.iter().map(pixels).collect();
+    for (name, p) in CHARTS.iter().zip(&before) {
+        assert!(
+            inked(p) > 2000,
+            "{name} is blank ({} inked pixels)",
+            inked(p)
+        );
+    }
+    // v0 changes every chart (theta0 alone would leave f(theta)'s exact curve... but not f2).
+    w.set(launch(80.0, 30.0)).expect("draws");
+    for ((name, c), b) in CHARTS.iter().zip(&canvases).zip(&before) {
+        assert_ne!(&pixels(c), b, "{name} did not change");
+    }
+    // A rejected update keeps the last good drawing.
+    let kept: Vec<Vec<u8>> = canvases.iter().map(pixels).collect();
+    assert!(w.set(launch(80.0, 95.0)).is_err());
+    for ((name, c), k) in CHARTS.iter().zip(&canvases).zip(&kept) {
+        assert_eq!(&pixels(c), k, "{name} changed after an invalid update");
+    }
+    assert!(w.csv().lines().count() > 200);
+    assert_eq!(w.csv_name(), "trajectory-v0-80-theta0-30.csv");
+}
+
+#[wasm_bindgen_test]
+fn probe_reports_and_marks_a_point() {
+    let c = canvas(600, 450);
+    let mut w = Widget::new(obj(&[("trajectory", c.clone().into())])).expect("a widget");
+    w.set(launch(120.0, 45.0)).expect("draws");
+    let plain = pixels(&c);
+    let p = w.probe(Some(0.0)).expect("probe");
+    assert!(
+        (num(&p, "y") - 109.186).abs() < 0.01,
+        "apex height {}",
+        num(&p, "y")
+    );
+    assert!(num(&p, "analytic.y") > 100.0);
+    assert_ne!(pixels(&c), plain, "probe marker not drawn");
+    let th = w.probe_at(300.0, 200.0).expect("a nearest point");
+    assert!((-90.0..=45.0).contains(&th));
+    assert!(w.probe(None).expect("clear").is_undefined());
+    assert_eq!(pixels(&c), plain);
+}
+
+#[wasm_bindgen_test]
+fn pixel_ratio_scales_the_drawing() {
+    let (a, b) = (canvas(400, 300), canvas(800, 600));
+    let mut w1 = Widget::new(obj(&[("angle", a.clone().into())])).expect("a widget");
+    let mut w2 = Widget::new(obj(&[("angle", b.clone().into())])).expect("a widget");
+    w2.set_pixel_ratio(2.0);
+    w1.set(launch(120.0, 45.0)).expect("draws");
+    w2.set(launch(120.0, 45.0)).expect("draws");
+    // Twice the pixels in each direction: about four times the ink.
+    let ratio = inked(&pixels(&b)) as f64 / inked(&pixels(&a)) as f64;
+    assert!((2.5..6.0).contains(&ratio), "ink ratio {ratio}");
+}
