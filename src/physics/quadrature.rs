@@ -122,8 +122,8 @@ mod tests {
 
     #[test]
     fn kronrod_is_exact_for_degree_29_and_gauss_for_13() {
-        // Monomials x^n on [-1, 1]: K15 is exact to degree 29.
-        for n in 0..=29 {
+        // Monomials x^n on [-1, 1]: K15 is exact to degree 3*7+1 = 22 (odd ones vanish: 23).
+        for n in 0..=23 {
             let exact = if n % 2 == 1 {
                 0.0
             } else {
