@@ -13,6 +13,10 @@ use std::f64::consts::FRAC_PI_2;
 
 /// How many analytic dots a curve gets.
 pub const DOTS: usize = 60;
+/// Vertices of a drawn RK4 curve.
+pub const LINE_POINTS: usize = 400;
+/// Relative tolerance of the sweep's quadratures (a pixel is ~1e-3 of the axis).
+pub const SWEEP_TOLERANCE: f64 = 1e-8;
 /// Angles of the "compare" overlay: the paper's Figure 2.
 pub const COMPARE_ANGLES: [f64; 3] = [20.0, 50.0, 80.0];
 /// Launch angles of the x_as(theta0) sweep.
@@ -32,7 +36,7 @@ pub struct Curve {
 impl Curve {
     /// RK4 polyline and analytic dots for one solved launch.
     pub fn new(analytic: &Analytic, numeric: &Numeric) -> Self {
-        let line = numeric.samples.iter().map(|s| (s.x, s.y)).collect();
+        let line = polyline(&numeric.samples).map(|s| (s.x, s.y)).collect();
         let dots = spaced(&numeric.samples, DOTS)
             .map(|s| {
                 let p = analytic.state(s.theta);
@@ -45,6 +49,13 @@ impl Curve {
             analytic: dots,
         }
     }
+}
+
+/// Vertices for drawing an RK4 curve: [`LINE_POINTS`] samples evenly spaced
+/// in arc length, plus the last one. A step is far shorter than a pixel, and
+/// a software canvas pays for every vertex of an antialiased path.
+fn polyline(samples: &[Sample]) -> impl Iterator<Item = &Sample> {
+    spaced(samples, LINE_POINTS).chain(samples.last())
 }
 
 /// `n` samples evenly spaced in normalised arc length (x and y each scaled by
@@ -112,7 +123,8 @@ impl Sweep {
             let Ok(l) = launch.with_theta0(th) else {
                 continue;
             };
-            s.exact.push((th, Exact::new(&l).asymptote()));
+            s.exact
+                .push((th, Exact::new(&l).asymptote_to(SWEEP_TOLERANCE)));
             s.analytic.push((th, Analytic::new(&l).asymptote_11()));
             s.formula12.push((th, formula_12(&l)));
             s.formula13.push((th, formula_13(&l).x_as));
@@ -196,9 +208,7 @@ impl Scene {
         } else {
             Vec::new()
         };
-        let angle_numeric = n
-            .samples
-            .iter()
+        let angle_numeric = polyline(&n.samples)
             .map(|s| (s.theta.to_degrees(), s.x))
             .collect();
         let th0 = l.theta0();
@@ -209,7 +219,21 @@ impl Scene {
             })
             .collect();
         let theta1 = a.theta1().to_degrees();
-        let f_floor = (theta1 - 15.0).max(-88.0).min(theta1 - 0.5);
+        // Show f3's interval down to where f reaches 4 f(theta1): below that
+        // f plunges to -infinity and would squash the rest of the chart.
+        let f_floor = {
+            let target = 4.0 * f(a.theta1());
+            let (mut lo, mut hi) = (-89.5f64.to_radians(), a.theta1());
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if f(mid) < target {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            hi.to_degrees().min(theta1 - 0.5)
+        };
         // m + 1 angles (degrees) from hi down to lo, and a function of theta on them.
         let curve = |lo: f64, hi: f64, m: usize, g: &dyn Fn(f64) -> f64| -> Vec<(f64, f64)> {
             (0..=m)

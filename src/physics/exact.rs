@@ -119,3 +119,21 @@ impl Trajectory for Exact {
         self.x(-FRAC_PI_2)
     }
 }
+
+impl Exact {
+    /// x_as to a looser relative tolerance `rel_tol`: for plotting sweeps,
+    /// where 1e-7 is far below a pixel and costs a fraction of 1e-13.
+    pub fn asymptote_to(&self, rel_tol: f64) -> f64 {
+        let d = &self.drag;
+        self.scale
+            * integrate(
+                |th| 1.0 / d.d(th),
+                -FRAC_PI_2,
+                self.launch().theta0(),
+                0.0,
+                rel_tol,
+                MAX_INTERVALS,
+            )
+            .value
+    }
+}
