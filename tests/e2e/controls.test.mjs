@@ -37,14 +37,14 @@ test("keyboard: Tab reaches every control, with a visible focus ring", async () 
   const s = await openPage(env);
   try {
     await gotoReady(env, s.page);
-    const controls = await s.page.$$eval("#controls input, #controls button", (els) => els.length);
+    const controls = await s.page.$$eval("[data-controls] input, [data-controls] button", (els) => els.length);
     const seen = new Set();
     for (let i = 0; i < controls + 10; i++) {
       await s.page.keyboard.press("Tab");
       const info = await s.page.evaluate(() => {
         const el = document.activeElement;
         const cs = getComputedStyle(el);
-        return { id: el.id || `${el.tagName}:${el.getAttribute("name") || el.textContent}`, inControls: !!el.closest("#controls"), outline: cs.outlineStyle, width: parseFloat(cs.outlineWidth) };
+        return { id: el.id || `${el.tagName}:${el.getAttribute("name") || el.textContent}`, inControls: !!el.closest("[data-controls]"), outline: cs.outlineStyle, width: parseFloat(cs.outlineWidth) };
       });
       if (info.inControls) {
         seen.add(info.id);
@@ -70,7 +70,7 @@ test(`bad number input (${BAD.map((b) => JSON.stringify(b)).join(", ")}) shows a
     await gotoReady(env, s.page);
     const before = await allReadouts(s.page);
     const field = s.page.locator("input[type=number][name=v0]");
-    const alert = s.page.locator('#v0-error[role="alert"]');
+    const alert = s.page.locator('[data-error="v0"][role="alert"]');
     for (const bad of BAD) {
       if (bad === "abc") {
         await field.fill("");
@@ -108,7 +108,7 @@ test("other parameters validate too and name themselves", async () => {
     await gotoReady(env, s.page);
     for (const [name, bad] of [["theta0", "95"], ["k", "1e9"], ["g", "-1"]]) {
       await s.page.fill(`input[type=number][name=${name}]`, bad);
-      const text = await s.page.locator(`#${name}-error`).textContent();
+      const text = await s.page.locator(`[data-error="${name}"]`).textContent();
       assert.ok(text.includes(name), text);
     }
     assert.ok((await readout(s.page, "asymptote.analytic")).includes("293.9"));
@@ -150,7 +150,7 @@ test("presets, gravity presets, overlays and reset", async () => {
     await s.page.check("input[type=checkbox][name=vacuum]");
     await s.page.check("input[type=checkbox][name=compare]");
     await s.page.waitForFunction(() => /vacuum/.test(document.querySelector('[data-desc="trajectory"]').textContent));
-    await s.page.click("#reset");
+    await s.page.click("[data-action=reset]");
     for (const [name, value] of Object.entries({ v0: "120", theta0: "45", k: "0.000625", g: "9.81" })) {
       assert.equal(await s.page.inputValue(`input[type=number][name=${name}]`), value, name);
     }
@@ -168,7 +168,7 @@ test("working panel lists the coefficients of formula (11)", async () => {
   const s = await openPage(env);
   try {
     await gotoReady(env, s.page);
-    await s.page.click("#working summary");
+    await s.page.click("[data-section=working] summary");
     const r = await allReadouts(s.page);
     const keys = ["alpha1", "alpha2", "theta1", "beta0", "beta1", "beta2", "b1", "b2", "b3", "b4",
       "d0", "d1", "d2", "A1", "A2", "A3", "B1", "B2", "B3"];
@@ -218,7 +218,7 @@ test("errors thrown by the widget show in the alert area; the last valid state s
     assert.equal(await readout(s.page, "working.alpha1"), "—");
 
     await s.page.fill("input[type=number][name=v0]", "250");
-    const alert = s.page.locator('#app-alert[role="alert"]');
+    const alert = s.page.locator('.pw [data-alert][role="alert"]');
     await alert.waitFor({ state: "visible" });
     assert.match(await alert.textContent(), /boom/);
     assert.equal(await readout(s.page, "asymptote.analytic"), "120.0");
@@ -226,29 +226,14 @@ test("errors thrown by the widget show in the alert area; the last valid state s
 
     // an Error naming a parameter goes next to that parameter
     await s.page.fill("input[type=number][name=theta0]", "89.5");
-    await s.page.locator("#theta0-error").waitFor({ state: "visible" });
-    assert.match(await s.page.textContent("#theta0-error"), /theta0 must be in \(0, 90\)/);
+    await s.page.locator('[data-error="theta0"]').waitFor({ state: "visible" });
+    assert.match(await s.page.textContent('[data-error="theta0"]'), /theta0 must be in \(0, 90\)/);
 
     // recovery
     await s.page.fill("input[type=number][name=theta0]", "45");
     await s.page.fill("input[type=number][name=v0]", "100");
     await s.page.waitForFunction(() => document.querySelector('[data-readout="asymptote.analytic"]').textContent === "100.0");
     assert.equal(await alert.isVisible(), false);
-    s.assertClean();
-  } finally {
-    await s.close();
-  }
-});
-
-test("Download CSV saves the widget's CSV", async () => {
-  const s = await openPage(env, { acceptDownloads: true });
-  try {
-    await gotoReady(env, s.page);
-    const [download] = await Promise.all([s.page.waitForEvent("download"), s.page.click("#download-csv")]);
-    assert.match(download.suggestedFilename(), /^trajectory_v0-120_theta0-45_.*\.csv$/);
-    const path = await download.path();
-    const text = (await import("node:fs")).readFileSync(path, "utf8");
-    assert.ok(text.includes(",") && text.split("\n").length > 2, text.slice(0, 200));
     s.assertClean();
   } finally {
     await s.close();

@@ -39,7 +39,7 @@ test("no NaN, Infinity or undefined anywhere; every readout filled", async () =>
   const s = await openPage(env);
   try {
     await gotoReady(env, s.page);
-    await s.page.click("#working summary");
+    await s.page.click("[data-section=working] summary");
     const body = await s.page.innerText("body");
     for (const bad of ["NaN", "Infinity", "undefined", "null", "[object"]) {
       assert.ok(!body.includes(bad), `page text contains ${bad}`);
@@ -72,9 +72,9 @@ test("charts have up-to-date text descriptions and a polite status summary", asy
     const traj = described.find((d) => d.chart === "trajectory").text;
     assert.ok(traj.includes("293.9") && traj.includes("294.7"), traj);
 
-    const status = s.page.locator('[role="status"]');
+    const status = s.page.locator('[data-live][role="status"]');
     assert.equal(await status.getAttribute("aria-live"), "polite");
-    await s.page.waitForFunction(() => document.querySelector('[role="status"]').textContent.includes("293.9"), null, { timeout: 3000 });
+    await s.page.waitForFunction(() => document.querySelector('[data-live]').textContent.includes("293.9"), null, { timeout: 3000 });
     s.assertClean();
   } finally {
     await s.close();
@@ -108,7 +108,7 @@ test("page structure: title, CSP, labelled controls, no inline script/style/hand
     assert.equal(audit.styleTags, 0);
     assert.equal(audit.handlers, 0);
     assert.deepEqual(audit.unlabelled, []);
-    assert.deepEqual(audit.sliders.map((x) => x[0]).sort(), ["g", "k", "theta0", "v0"]);
+    assert.deepEqual(audit.sliders.map((x) => x[0]).sort(), ["g", "k", "probe", "theta0", "v0"]);
     for (const [name, vt] of audit.sliders) assert.match(vt || "", /\d/, `aria-valuetext of ${name}`);
     s.assertClean();
   } finally {
@@ -146,7 +146,7 @@ test("a friendly message when WebAssembly cannot be loaded", async () => {
     await s.page.route("**/pkg/**", (route) => route.abort());
     await s.page.goto(env.baseUrl);
     await s.page.waitForSelector('html[data-app="error"]', { timeout: 10000 });
-    const alert = s.page.locator('#app-alert[role="alert"]');
+    const alert = s.page.locator('.pw [data-alert][role="alert"]');
     assert.equal(await alert.isVisible(), true);
     assert.match(await alert.textContent(), /could not be started/);
     assert.equal(await s.page.isDisabled("input[type=range][name=v0]"), true);
