@@ -67,9 +67,9 @@ fn rk4_is_within_1e_6_of_exact_everywhere() {
 fn analytic_pieces_are_continuous_at_the_joints() {
     // Across theta = 0 and theta = theta1 a value may move only by its slope
     // times the step (estimated one-sided, away from the joint), plus rounding.
-    // Rounding is allowed 1e-8 relative: at V0 sqrt(k) = 100 and theta0 = 2 deg
-    // the y pieces subtract terms B2 ln|q| some 1000 times larger than y, and
-    // the measured noise there is 2e-9.
+    // Rounding is allowed 1e-10 relative of the value's scale. (Before the
+    // root-based forms in quadratic.rs it had to be 1e-8: at V0 sqrt(k) = 100,
+    // theta0 = 2 deg the arctangent form's y pieces were noisy at 2e-9.)
     let d = 1e-12;
     for l in grid() {
         let a = Analytic::new(&l);
@@ -78,7 +78,7 @@ fn analytic_pieces_are_continuous_at_the_joints() {
             let (b1, b2) = (a.state(joint - 1e-6), a.state(joint - 2e-6));
             for i in 0..3 {
                 let slope = ((b1[i] - b2[i]) / 1e-6).abs();
-                let allowed = 1e-8 * above[i].abs().max(a.state(-1.0)[i].abs()) + 4.0 * d * slope;
+                let allowed = 1e-10 * above[i].abs().max(a.state(-1.0)[i].abs()) + 4.0 * d * slope;
                 assert!(
                     (above[i] - below[i]).abs() <= allowed,
                     "{l:?}: jump at {joint} in component {i}: {} vs {}",

@@ -354,23 +354,36 @@ fn solve_is_finite_on_the_accuracy_grid_corners() {
     }
 }
 
-/// Known bug (reported, not fixed): `Launch::new` accepts any theta0 in
-/// (0, 90) degrees, but `solve` returns NaN (serialised as `null`) for
-/// theta0 below about 1e-12 deg (the analytic apex) and above about
-/// 89.9999999 deg (analytic impact time, then (11), d0 and A3, then the RK4
-/// apex). Either the models need stable forms there or `Launch::new` must
-/// reject such angles. Run with `cargo test -- --ignored`.
+/// `Launch::new` accepts theta0 in [1e-6, 89.999999] deg, V0 sqrt(k) in
+/// [1e-4, 1e4] and k, g in [1e-50, 1e50] (outside, a typed
+/// `ParamError::Unsupported`): every corner of that box solves to finite
+/// numbers, and just outside it is an error, not NaN.
 #[test]
-#[ignore = "known bug: solve() returns NaN for theta0 < ~1e-12 deg or > ~89.9999999 deg"]
-fn solve_is_finite_at_the_extremes_of_theta0() {
-    let k: f64 = 0.000625;
-    for theta0 in [
-        1e-15,
-        1e-300,
-        89.999_999_9,
-        89.999_999_999_99,
-        89.999_999_999_999_99,
+fn solve_is_finite_at_every_corner_of_the_accepted_range() {
+    for theta0 in [1e-6, 89.999_999] {
+        for ratio in [1e-4, 1e4] {
+            for (k, g) in [
+                (1e-50, 1e-50),
+                (1e-50, 1e50),
+                (1e50, 1e-50),
+                (1e50, 1e50),
+                (0.000625, 9.81),
+            ] {
+                let v0 = ratio / f64::sqrt(k);
+                assert_solve_finite(v0, theta0, k, g, &[0.0, -45.0]);
+            }
+        }
+    }
+    for (v0, theta0, k, g) in [
+        (40.0, 1e-7, 0.000625, 9.81),
+        (40.0, 89.999_999_9, 0.000625, 9.81),
+        (40.0, 1e-300, 0.000625, 9.81),
+        (1e-3, 45.0, 0.000625, 9.81),
+        (1e6, 45.0, 0.000625, 9.81),
+        (40.0, 45.0, 1e200, 9.81),
+        (40.0, 45.0, 0.000625, 1e-200),
     ] {
-        assert_solve_finite(1.0 / k.sqrt(), theta0, k, 9.81, &[0.0, -45.0]);
+        let e = solve(v0, theta0, k, g, &[]).expect_err("outside the supported range");
+        assert!(e.to_string().contains("outside the supported range"), "{e}");
     }
 }

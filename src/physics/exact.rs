@@ -15,7 +15,7 @@
 //!   diverge only because the interval grows like ln(1/cos theta).
 //!
 //! Each integral is adaptive Gauss-Kronrod (G7-K15) to 1e-13 relative, with an
-//! absolute floor of 1e-14 V_term^2/g for y, which crosses zero.
+//! y is split at the apex so that each integrand keeps one sign.
 
 use super::drag::Drag;
 use super::params::Launch;
@@ -33,16 +33,21 @@ pub struct Exact {
     phi0: f64,
     /// V_term^2 / g = 1/(g k): the length scale.
     scale: f64,
+    /// The apex height H = y(0).
+    height: f64,
 }
 
 impl Exact {
     /// Prepares the quadratures for a launch.
     pub fn new(launch: &Launch) -> Self {
-        Exact {
+        let mut e = Exact {
             drag: Drag::new(launch),
             phi0: launch.theta0().tan().asinh(),
             scale: 1.0 / (launch.g() * launch.k()),
-        }
+            height: 0.0,
+        };
+        e.height = e.rise(0.0);
+        e
     }
 
     /// The speed law (2).
@@ -57,6 +62,21 @@ impl Exact {
 
     fn phi(theta: f64) -> f64 {
         theta.tan().asinh()
+    }
+
+    /// `(1/(g k)) int_phi^phi0 tanh/D dphi` for phi >= 0 (one sign).
+    fn rise(&self, phi: f64) -> f64 {
+        let d = &self.drag;
+        self.scale
+            * integrate(
+                |p| p.tanh() / d.d_phi(p),
+                phi,
+                self.phi0,
+                0.0,
+                REL_TOL,
+                MAX_INTERVALS,
+            )
+            .value
     }
 }
 
@@ -80,18 +100,27 @@ impl Trajectory for Exact {
             .value
     }
 
+    /// Split at the apex: `y = H - (1/(g k)) int_phi^0 (-tanh phi)/D dphi` below
+    /// it. Each integrand keeps one sign, so relative tolerance is reachable;
+    /// one integral across the apex is near 0 close to the impact, and a
+    /// relative test on it never converges (it used every interval: 74 ms
+    /// a call at V0 sqrt(k) = 100).
     fn y(&self, theta: f64) -> f64 {
+        let phi = Self::phi(theta);
+        if phi >= 0.0 {
+            return self.rise(phi);
+        }
         let d = &self.drag;
-        self.scale
-            * integrate(
-                |p| p.tanh() / d.d_phi(p),
-                Self::phi(theta),
-                self.phi0,
-                1e-14,
-                REL_TOL,
-                MAX_INTERVALS,
-            )
-            .value
+        let descent = integrate(
+            |p| -p.tanh() / d.d_phi(p),
+            phi,
+            0.0,
+            0.0,
+            REL_TOL,
+            MAX_INTERVALS,
+        )
+        .value;
+        self.height - self.scale * descent
     }
 
     fn t(&self, theta: f64) -> f64 {

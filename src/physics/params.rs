@@ -74,29 +74,72 @@ pub enum ParamError {
         /// The value given.
         value: f64,
     },
+    /// Physically valid, but outside what the models are computed for in
+    /// f64: theta0 within 1e-6 deg of 0 or 90 (alpha1, alpha2 and the RK4
+    /// apex lose every digit), V0 sqrt(k) outside [1e-4, 1e4], or k or g
+    /// outside [1e-50, 1e50] (lengths such as 1/(g k) and the products in (13)
+    /// would overflow).
+    Unsupported {
+        /// Which parameter.
+        param: Param,
+        /// The value given.
+        value: f64,
+        /// The supported range, in words.
+        range: &'static str,
+    },
 }
 
 impl ParamError {
     /// The parameter at fault.
     pub fn param(&self) -> Param {
         match *self {
-            ParamError::NotFinite { param, .. } | ParamError::OutOfRange { param, .. } => param,
+            ParamError::NotFinite { param, .. }
+            | ParamError::OutOfRange { param, .. }
+            | ParamError::Unsupported { param, .. } => param,
         }
     }
 }
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let (param, value) = match *self {
+        match *self {
             ParamError::NotFinite { param, value } | ParamError::OutOfRange { param, value } => {
-                (param, value)
+                write!(
+                    f,
+                    "{} must be {}, got {}",
+                    param,
+                    param.range(),
+                    Shown(value)
+                )
             }
-        };
-        write!(f, "{} must be {}, got {}", param, param.range(), value)
+            ParamError::Unsupported {
+                param,
+                value,
+                range,
+            } => write!(
+                f,
+                "{param} = {} is outside the supported range: {range}",
+                Shown(value)
+            ),
+        }
     }
 }
 
 impl std::error::Error for ParamError {}
+
+/// A value as messages show it: `95`, `-5`, `NaN`, `1e-100` (not 100 digits).
+struct Shown(f64);
+
+impl fmt::Display for Shown {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a.is_finite() && a != 0.0 && !(1e-4..1e6).contains(&a) {
+            write!(f, "{:e}", self.0)
+        } else {
+            write!(f, "{}", self.0)
+        }
+    }
+}
 
 /// A validated launch: V0 (m/s), theta0 (stored in radians), k (s^2/m^2), g (m/s^2).
 ///
@@ -135,6 +178,7 @@ impl Launch {
         ] {
             check(param, value)?;
         }
+        supported(v0, theta0_deg, k, g)?;
         Ok(Launch {
             v0,
             theta0: theta0_deg.to_radians(),
@@ -190,6 +234,36 @@ impl Launch {
     pub fn speed_ratio(&self) -> f64 {
         self.v0 * self.k.sqrt()
     }
+}
+
+/// The limits of [`ParamError::Unsupported`].
+pub const THETA0_MARGIN_DEG: f64 = 1e-6;
+/// V0 sqrt(k) is kept in [1/SPEED_RATIO_LIMIT, SPEED_RATIO_LIMIT].
+pub const SPEED_RATIO_LIMIT: f64 = 1e4;
+/// k and g are kept in [1/SCALE_LIMIT, SCALE_LIMIT].
+pub const SCALE_LIMIT: f64 = 1e50;
+
+fn supported(v0: f64, theta0_deg: f64, k: f64, g: f64) -> Result<(), ParamError> {
+    let unsupported = |param, value, range| {
+        Err(ParamError::Unsupported {
+            param,
+            value,
+            range,
+        })
+    };
+    if !(THETA0_MARGIN_DEG..=90.0 - THETA0_MARGIN_DEG).contains(&theta0_deg) {
+        return unsupported(Param::Theta0, theta0_deg, "[1e-6, 89.999999] degrees");
+    }
+    for (param, value) in [(Param::K, k), (Param::G, g)] {
+        if !(1.0 / SCALE_LIMIT..=SCALE_LIMIT).contains(&value) {
+            return unsupported(param, value, "[1e-50, 1e50]");
+        }
+    }
+    let ratio = v0 * k.sqrt();
+    if !(1.0 / SPEED_RATIO_LIMIT..=SPEED_RATIO_LIMIT).contains(&ratio) {
+        return unsupported(Param::V0, v0, "v0 * sqrt(k) = V0/V_term in [1e-4, 1e4]");
+    }
+    Ok(())
 }
 
 /// Checks one parameter on its own (the UI validates fields one at a time).

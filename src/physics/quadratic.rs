@@ -63,11 +63,39 @@ impl Quadratic {
         2.0 * self.a * u + self.b
     }
 
+    /// The real roots `p <= q` when Delta < 0, computed without cancellation
+    /// (Numerical Recipes, section 5.6): `t = -(b + sign(b) sqrt(D))/2`,
+    /// roots `t/a` and `c/t`.
+    fn roots(&self) -> Option<(f64, f64, f64)> {
+        let d = self.b * self.b - 4.0 * self.a * self.c;
+        if d <= 0.0 || self.a == 0.0 {
+            return None;
+        }
+        let sd = d.sqrt();
+        let t = -0.5 * (self.b + self.b.signum() * sd);
+        let (r1, r2) = (t / self.a, self.c / t);
+        Some((r1.min(r2), r1.max(r2), sd))
+    }
+
     /// `int_{ua}^{ub} du / q(u)` over an interval where q has no zero.
     /// `ub` may be infinite.
+    ///
+    /// For Delta < 0 (real roots p < r) this is
+    /// `(1/sqrt(-Delta)) [ln|(u - r)/(u - p)|]`, each logarithm of a ratio taken
+    /// as `ln_1p((ub - ua)/(ua - root))`. That form stays accurate as a -> 0
+    /// (one root runs off to infinity), where `w = 2au + b` crowds against
+    /// `sqrt(-Delta)` and the arctangent form loses every digit (theta0 = 1e-6
+    /// deg at V0 sqrt(k) = 1e4 gave NaN).
     pub fn int_recip(&self, ua: f64, ub: f64) -> f64 {
         if ua == ub {
             return 0.0;
+        }
+        if let Some((p, r, sd)) = self.roots() {
+            if ub.is_infinite() {
+                return ((ua - p) / (ua - r)).abs().ln() / sd;
+            }
+            let log_ratio = |root: f64| ((ub - ua) / (ua - root)).ln_1p();
+            return (log_ratio(r) - log_ratio(p)) / sd;
         }
         let delta = self.delta();
         let (wa, wb) = (self.w(ua), self.w(ub));
@@ -89,9 +117,20 @@ impl Quadratic {
 
     /// `int_{ua}^{ub} u du / q(u) = [ln |q|]/(2a) - (b/2a) int du/q`.
     /// Infinite if `ub` is.
+    ///
+    /// For Delta < 0 it is `(1/sqrt(-Delta)) [r ln|u - r| - p ln|u - p|]`, by partial
+    /// fractions, which avoids dividing a difference of O(1) terms by a tiny a.
     pub fn int_u_recip(&self, ua: f64, ub: f64) -> f64 {
         if ua == ub {
             return 0.0;
+        }
+        if let Some((p, r, sd)) = self.roots() {
+            if ub.is_infinite() {
+                // Diverges like ln|u|/a with the sign of (ub - ua)/a.
+                return (ub - ua).signum() * self.a.signum() * f64::INFINITY;
+            }
+            let log_ratio = |root: f64| ((ub - ua) / (ua - root)).ln_1p();
+            return (r * log_ratio(r) - p * log_ratio(p)) / sd;
         }
         let log_ratio = (self.at(ub) / self.at(ua)).abs().ln();
         (log_ratio - self.b * self.int_recip(ua, ub)) / (2.0 * self.a)
