@@ -382,10 +382,10 @@ function widgetMarkup(id, charts) {
         </div>
 
         <details class="data-view" data-section="data">
-          <summary>Data table: ${TABLE_ROWS} points of the RK4 trajectory</summary>
+          <summary>Data table: points of the trajectory, RK4 and analytic</summary>
           <div class="table-wrap">
             <table class="readouts data-table">
-              <caption>Trajectory points evenly spaced along the flight, RK4 and analytic (10)</caption>
+              <caption>About ${TABLE_ROWS} points along the RK4 trajectory (launch to the end of the computed fall), with the analytic (10) values at the same slope angle θ</caption>
               <thead>
                 <tr>
                   <th scope="col" class="num"><i>t</i>, s</th><th scope="col" class="num"><i>x</i>, m</th><th scope="col" class="num"><i>y</i>, m</th>

@@ -102,16 +102,36 @@ test(`bad number input (${BAD.map((b) => JSON.stringify(b)).join(", ")}) shows a
   }
 });
 
-test("other parameters validate too and name themselves", async () => {
+const RANGES = { theta0: ["0.5", "89.5"], k: ["0.00001", "0.1"], g: ["0.1", "100"] };
+test("theta0, k and g: -5, 0, 1e400, abc, empty and too large each show an alert naming the parameter and range", async () => {
   const s = await openPage(env);
   try {
     await gotoReady(env, s.page);
-    for (const [name, bad] of [["theta0", "95"], ["k", "1e9"], ["g", "-1"]]) {
-      await s.page.fill(`input[type=number][name=${name}]`, bad);
-      const text = await s.page.locator(`[data-error="${name}"]`).textContent();
-      assert.ok(text.includes(name), text);
+    const before = await allReadouts(s.page);
+    const img = () => s.page.$eval("canvas[data-chart=trajectory]", (c) => c.toDataURL());
+    const pixels = await img();
+    for (const [name, [lo, hi]] of Object.entries(RANGES)) {
+      const field = s.page.locator(`input[type=number][name=${name}]`);
+      const alert = s.page.locator(`[data-error="${name}"][role="alert"]`);
+      for (const bad of ["-5", "0", "1e400", "abc", "", name === "k" ? "1e9" : "1000"]) {
+        if (bad === "abc") {
+          await field.fill("");
+          await field.focus();
+          await s.page.keyboard.type("abc");
+        } else {
+          await field.fill(bad);
+        }
+        await s.page.waitForTimeout(40);
+        assert.equal(await alert.isVisible(), true, `${name} alert for ${JSON.stringify(bad)}`);
+        const text = await alert.textContent();
+        assert.ok(text.startsWith(`${name} `) && text.includes(lo) && text.includes(hi), `${name} ${JSON.stringify(bad)}: ${text}`);
+        assert.ok(!/NaN|Infinity|undefined/.test(text), text);
+      }
+      await field.fill(name === "g" ? "9.81" : name === "k" ? "0.000625" : "45");
+      assert.equal(await alert.isVisible(), false);
     }
-    assert.ok((await readout(s.page, "asymptote.analytic")).includes("293.9"));
+    assert.deepEqual(await allReadouts(s.page), before, "readouts kept");
+    assert.equal(await img(), pixels, "chart kept");
     s.assertClean();
   } finally {
     await s.close();

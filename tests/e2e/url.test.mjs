@@ -52,30 +52,42 @@ test("hostile URL parameters: no dialog, no injected element, alert lists them, 
       g: "NaN",
       v0: "\"><script>alert(2)</script>",
       vacuum: "<b>1</b>",
-    }).toString();
+      view: "\"><script>alert(1)</script>",
+      "<img src=x onerror=alert(3)>": "1",
+    }).toString() + "&charts=%3Csvg%20onload%3Dalert(4)%3E";
     await gotoReady(env, s.page, hostile);
     await s.page.waitForTimeout(300);
     const injected = await s.page.evaluate(() => ({
       img: document.querySelectorAll("img").length,
       scripts: Array.from(document.scripts).filter((sc) => !sc.src).length,
       bold: document.querySelectorAll("main b").length,
-      bodyHtmlHasPayload: document.body.innerHTML.includes("onerror"),
+      // payloads may appear as escaped text in the alert, never as markup
+      bodyHtmlHasPayload: /<(img|script|svg|b)[\s>]/i.test(document.body.innerHTML),
+      handlers: Array.from(document.querySelectorAll("*")).filter((e) => Array.from(e.attributes).some((a) => /^on/i.test(a.name))).length,
     }));
-    assert.deepEqual(injected, { img: 0, scripts: 0, bold: 0, bodyHtmlHasPayload: false });
+    assert.deepEqual(injected, { img: 0, scripts: 0, bold: 0, bodyHtmlHasPayload: false, handlers: 0 });
     const alert = s.page.locator('#app-alert[role="alert"]');
     assert.equal(await alert.isVisible(), true);
     const text = await alert.textContent();
-    for (const name of ["theta0", "k", "g", "v0", "vacuum"]) assert.ok(text.includes(name), `alert names ${name}: ${text}`);
+    for (const name of ["theta0", "k", "g", "v0", "vacuum", "view", "charts"]) assert.ok(text.includes(name), `alert names ${name}: ${text}`);
+    // the alert shows hostile names as text only
+    assert.ok(text.includes("<img src=x onerror=alert(3)>: unknown parameter"), text);
+    assert.equal(await s.page.locator("svg, iframe, object, embed").count(), 0);
+    const body = await s.page.innerText("body");
+    assert.ok(!/NaN|Infinity|undefined/.test(body.replace("g: not a number", "")), "no NaN/Infinity/undefined shown");
     for (const [name, value] of Object.entries({ v0: "120", theta0: "45", k: "0.000625", g: "9.81" })) {
       assert.equal(await s.page.inputValue(`input[type=number][name=${name}]`), value, name);
     }
     assert.ok((await readout(s.page, "asymptote.analytic")).includes("293.9"));
     // the address bar is cleaned to the state actually used
-    await s.page.waitForFunction(() => !location.search.includes("img") && !location.search.includes("NaN"));
+    await s.page.waitForFunction(() => !location.search.includes("img") && !location.search.includes("NaN") && !location.search.includes("view"));
     const q = await queryOf(s.page);
     assert.equal(q.theta0, "45");
     assert.equal(q.k, "0.000625");
     assert.equal(q.g, "9.81");
+    assert.deepEqual(Object.keys(q).sort(), ["g", "k", "theta0", "v0"], "only known parameters stay in the address bar");
+    // all four charts drawn with the defaults
+    assert.equal(await s.page.locator("canvas[data-chart]").count(), 4);
     // dismiss works from the keyboard
     await alert.getByRole("button", { name: "Dismiss" }).focus();
     await s.page.keyboard.press("Enter");
