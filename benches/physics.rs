@@ -60,6 +60,16 @@ fn analytic_trajectory(c: &mut Criterion) {
                 .collect::<Vec<_>>()
         })
     });
+    // The widget's own resolution: 60 analytic dots per curve (chart::scene::DOTS).
+    let dots: Vec<f64> = th.iter().step_by(POINTS.div_ceil(60)).copied().collect();
+    c.bench_function("analytic_trajectory_60", |b| {
+        b.iter(|| {
+            let a = Analytic::new(black_box(&l));
+            dots.iter()
+                .map(|&t| a.state(black_box(t)))
+                .collect::<Vec<_>>()
+        })
+    });
 }
 
 fn rk4(c: &mut Criterion) {

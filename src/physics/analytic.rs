@@ -98,7 +98,7 @@ use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
 
 use super::drag::{f, Drag};
 use super::params::Launch;
-use super::quadratic::{atanc, Quadratic};
+use super::quadratic::{atanc, Anchored, Quadratic};
 use super::Trajectory;
 
 /// A complex number as the "working" panel and the JSON show it.
@@ -214,6 +214,16 @@ pub struct Analytic {
     q3: Quadratic,
     /// 1/(g k)
     gk_inv: f64,
+    /// The quadratures of q1 from u0, q2 from 0, q3 from u1.
+    p1: Anchored,
+    p2: Anchored,
+    p3: Anchored,
+    /// 1/(g k alpha1), 1/(g k beta1): the x and y prefactors.
+    s1: f64,
+    s3: f64,
+    /// 1/(g sqrt(k alpha1)), 1/(g sqrt(k beta1)): the t prefactors.
+    st1: f64,
+    st3: f64,
     /// x, y, t at theta = 0 and theta = theta1.
     at0: [f64; 3],
     at1: [f64; 3],
@@ -230,6 +240,23 @@ impl Analytic {
         let c = drag.c();
         let (b1, b2) = (c / alpha1, alpha2 / alpha1);
         let (d0, d1) = ((c - beta.0) / beta.1, beta.2 / beta.1);
+        let q1 = Quadratic {
+            a: b2,
+            b: 1.0,
+            c: -b1,
+        };
+        let q2 = Quadratic {
+            a: b2,
+            b: -1.0,
+            c: b1,
+        };
+        let q3 = Quadratic {
+            a: d1,
+            b: -1.0,
+            c: d0,
+        };
+        let (u0, u1) = (th0.tan(), theta1.tan());
+        let (g, k) = (launch.g(), launch.k());
         let mut a = Analytic {
             launch: *launch,
             drag,
@@ -237,24 +264,19 @@ impl Analytic {
             alpha2,
             beta,
             theta1,
-            u0: th0.tan(),
-            u1: theta1.tan(),
-            q1: Quadratic {
-                a: b2,
-                b: 1.0,
-                c: -b1,
-            },
-            q2: Quadratic {
-                a: b2,
-                b: -1.0,
-                c: b1,
-            },
-            q3: Quadratic {
-                a: d1,
-                b: -1.0,
-                c: d0,
-            },
-            gk_inv: 1.0 / (launch.g() * launch.k()),
+            u0,
+            u1,
+            q1,
+            q2,
+            q3,
+            gk_inv: 1.0 / (g * k),
+            p1: Anchored::new(q1, u0),
+            p2: Anchored::new(q2, 0.0),
+            p3: Anchored::new(q3, u1),
+            s1: 1.0 / (g * k * alpha1),
+            s3: 1.0 / (g * k * beta.1),
+            st1: 1.0 / (g * (k * alpha1).sqrt()),
+            st3: 1.0 / (g * (k * beta.1).sqrt()),
             at0: [0.0; 3],
             at1: [0.0; 3],
         };
@@ -275,34 +297,27 @@ impl Analytic {
 
     /// `(x, y, t)` increments over [theta, theta0] for theta in [0, theta0]: (6)-(8), first lines.
     fn piece1(&self, u: f64) -> [f64; 3] {
-        let s = self.gk_inv / self.alpha1;
-        let st = 1.0 / (self.launch.g() * (self.launch.k() * self.alpha1).sqrt());
-        [
-            s * self.q1.int_recip(self.u0, u),
-            s * self.q1.int_u_recip(self.u0, u),
-            -st * self.q1.int_rsqrt_neg(self.u0, u),
-        ]
+        let (i0, i1) = self.p1.recip(u);
+        [self.s1 * i0, self.s1 * i1, -self.st1 * self.p1.rsqrt_neg(u)]
     }
 
     /// Increments over [theta, 0] for theta in [theta1, 0]: (6)-(8), second lines.
     fn piece2(&self, u: f64) -> [f64; 3] {
-        let s = self.gk_inv / self.alpha1;
-        let st = 1.0 / (self.launch.g() * (self.launch.k() * self.alpha1).sqrt());
+        let (i0, i1) = self.p2.recip(u);
         [
-            -s * self.q2.int_recip(0.0, u),
-            -s * self.q2.int_u_recip(0.0, u),
-            -st * self.q2.int_rsqrt_left(0.0, u),
+            -self.s1 * i0,
+            -self.s1 * i1,
+            -self.st1 * self.p2.rsqrt_left(u),
         ]
     }
 
     /// Increments over [theta, theta1] for theta <= theta1: x3, y3 (corrected), t3.
     fn piece3(&self, u: f64) -> [f64; 3] {
-        let s = self.gk_inv / self.beta.1;
-        let st = 1.0 / (self.launch.g() * (self.launch.k() * self.beta.1).sqrt());
+        let (i0, i1) = self.p3.recip(u);
         [
-            -s * self.q3.int_recip(self.u1, u),
-            -s * self.q3.int_u_recip(self.u1, u),
-            -st * self.q3.int_rsqrt_left(self.u1, u),
+            -self.s3 * i0,
+            -self.s3 * i1,
+            -self.st3 * self.p3.rsqrt_left(u),
         ]
     }
 

@@ -63,9 +63,9 @@ impl Quadratic {
         2.0 * self.a * u + self.b
     }
 
-    /// The real roots `p <= q` when Delta < 0, computed without cancellation
+    /// The real roots `p <= r` when Delta < 0, computed without cancellation
     /// (Numerical Recipes, section 5.6): `t = -(b + sign(b) sqrt(D))/2`,
-    /// roots `t/a` and `c/t`.
+    /// roots `t/a` and `c/t`; and `sqrt(D) = sqrt(-Delta)`.
     fn roots(&self) -> Option<(f64, f64, f64)> {
         let d = self.b * self.b - 4.0 * self.a * self.c;
         if d <= 0.0 || self.a == 0.0 {
@@ -78,83 +78,163 @@ impl Quadratic {
     }
 
     /// `int_{ua}^{ub} du / q(u)` over an interval where q has no zero.
-    /// `ub` may be infinite.
-    ///
-    /// For Delta < 0 (real roots p < r) this is
-    /// `(1/sqrt(-Delta)) [ln|(u - r)/(u - p)|]`, each logarithm of a ratio taken
-    /// as `ln_1p((ub - ua)/(ua - root))`. That form stays accurate as a -> 0
-    /// (one root runs off to infinity), where `w = 2au + b` crowds against
-    /// `sqrt(-Delta)` and the arctangent form loses every digit (theta0 = 1e-6
-    /// deg at V0 sqrt(k) = 1e4 gave NaN).
+    /// `ub` may be infinite. See [`Anchored`].
     pub fn int_recip(&self, ua: f64, ub: f64) -> f64 {
-        if ua == ub {
-            return 0.0;
-        }
-        if let Some((p, r, sd)) = self.roots() {
-            if ub.is_infinite() {
-                return ((ua - p) / (ua - r)).abs().ln() / sd;
-            }
-            let log_ratio = |root: f64| ((ub - ua) / (ua - root)).ln_1p();
-            return (log_ratio(r) - log_ratio(p)) / sd;
-        }
-        let delta = self.delta();
-        let (wa, wb) = (self.w(ua), self.w(ub));
-        // z = (wb - wa) / (Delta + wa wb), arranged to survive |wb| = inf.
-        let (num, den) = if wb.abs() > wa.abs() {
-            (1.0 - wa / wb, delta / wb + wa)
-        } else {
-            (wb / wa - 1.0, delta / wa + wb)
-        };
-        if delta > 0.0 && (delta + wa * wb) <= 0.0 {
-            // The arctangents have opposite signs: no cancellation, and the
-            // folded form would need a branch shift.
-            let r = delta.sqrt();
-            return 2.0 / r * ((wb / r).atan() - (wa / r).atan());
-        }
-        let z = num / den;
-        2.0 * z * atanc(delta * z * z)
+        Anchored::new(*self, ua).recip(ub).0
     }
 
-    /// `int_{ua}^{ub} u du / q(u) = [ln |q|]/(2a) - (b/2a) int du/q`.
-    /// Infinite if `ub` is.
-    ///
-    /// For Delta < 0 it is `(1/sqrt(-Delta)) [r ln|u - r| - p ln|u - p|]`, by partial
-    /// fractions, which avoids dividing a difference of O(1) terms by a tiny a.
+    /// `int_{ua}^{ub} u du / q(u)`. Infinite if `ub` is. See [`Anchored`].
     pub fn int_u_recip(&self, ua: f64, ub: f64) -> f64 {
-        if ua == ub {
-            return 0.0;
-        }
-        if let Some((p, r, sd)) = self.roots() {
-            if ub.is_infinite() {
-                // Diverges like ln|u|/a with the sign of (ub - ua)/a.
-                return (ub - ua).signum() * self.a.signum() * f64::INFINITY;
-            }
-            let log_ratio = |root: f64| ((ub - ua) / (ua - root)).ln_1p();
-            return (r * log_ratio(r) - p * log_ratio(p)) / sd;
-        }
-        let log_ratio = (self.at(ub) / self.at(ua)).abs().ln();
-        (log_ratio - self.b * self.int_recip(ua, ub)) / (2.0 * self.a)
+        Anchored::new(*self, ua).recip(ub).1
     }
 
-    /// `int_{ua}^{ub} du / sqrt(-q(u))` for `a > 0` on an interval where
-    /// `q < 0` (between the roots): `[asin(w/s)]/sqrt(a)`, `s^2 = -Delta`,
-    /// with `asin(w/s) = atan2(w, sqrt(-4 a q))`.
+    /// `int_{ua}^{ub} du / sqrt(-q(u))` for `a > 0` where `q < 0`. See [`Anchored`].
     pub fn int_rsqrt_neg(&self, ua: f64, ub: f64) -> f64 {
-        let angle = |u: f64| {
-            self.w(u)
-                .atan2((-4.0 * self.a * self.at(u)).max(0.0).sqrt())
-        };
-        (angle(ub) - angle(ua)) / self.a.sqrt()
+        Anchored::new(*self, ua).rsqrt_neg(ub)
     }
 
-    /// `int_{ua}^{ub} du / sqrt(q(u))` for `a > 0` on an interval where `q > 0`
-    /// and `w = 2au + b < 0` (left of the vertex):
-    /// `[-ln(R - w)]/sqrt(a)`, `R = sqrt(w^2 + Delta) = 2 sqrt(a q)`.
-    /// `R - w` is a sum of positive terms, so nothing cancels as u -> -inf
-    /// (the printed `ln|w + R|` loses every digit there).
+    /// `int_{ua}^{ub} du / sqrt(q(u))` for `a > 0` where `q > 0` and
+    /// `w = 2au + b < 0`. See [`Anchored`].
     pub fn int_rsqrt_left(&self, ua: f64, ub: f64) -> f64 {
-        let p = |u: f64| 2.0 * (self.a * self.at(u)).sqrt() - self.w(u);
-        (p(ua) / p(ub)).ln() / self.a.sqrt()
+        Anchored::new(*self, ua).rsqrt_left(ub)
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Form {
+    /// Delta < 0: real roots p < r, `sd = sqrt(-Delta)`, `dp = ua - p`, `dr = ua - r`.
+    Roots {
+        p: f64,
+        r: f64,
+        sd: f64,
+        dp: f64,
+        dr: f64,
+    },
+    /// Delta >= 0: the folded arctangent.
+    Atan { delta: f64, wa: f64 },
+}
+
+/// The integrals over `q` from a fixed lower limit `ua` to any `ub`, with
+/// everything that depends only on `ua` computed once (the analytic model
+/// evaluates each piece of (10) from its fixed joint at hundreds of angles).
+///
+/// - `int du/q`, Delta >= 0: `(2/sqrt(Delta)) [atan(w/sqrt(Delta))]`, folded into
+///   one arctangent `2 z atanc(Delta z^2)`, `z = (wb - wa)/(Delta + wa wb)`.
+/// - `int du/q`, Delta < 0 (real roots p < r): `(1/sqrt(-Delta)) [ln|(u - r)/(u - p)|]`,
+///   each logarithm of a ratio taken as `ln_1p((ub - ua)/(ua - root))`. That stays
+///   accurate as a -> 0 (one root runs off to infinity), where `w` crowds against
+///   `sqrt(-Delta)` and the arctangent form loses every digit (theta0 = 1e-6 deg at
+///   V0 sqrt(k) = 1e4 gave NaN).
+/// - `int u du/q`: `[ln|q|]/(2a) - (b/2a) int du/q` for Delta >= 0, and by partial
+///   fractions `(1/sqrt(-Delta)) [r ln|u - r| - p ln|u - p|]` for Delta < 0, which
+///   avoids dividing a difference of O(1) terms by a tiny a.
+/// - `int du/sqrt(-q)` (a > 0, q < 0): `[asin(w/s)]/sqrt(a)`, with
+///   `asin(w/s) = atan2(w, sqrt(-4 a q))`.
+/// - `int du/sqrt(q)` (a > 0, q > 0, w < 0): `[-ln(R - w)]/sqrt(a)`,
+///   `R = sqrt(w^2 + Delta) = 2 sqrt(a q)`. `R - w` is a sum of positive terms, so
+///   nothing cancels as u -> -inf (the printed `ln|w + R|` loses every digit there).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Anchored {
+    q: Quadratic,
+    ua: f64,
+    form: Form,
+    /// q(ua)
+    qa: f64,
+    /// asin(w/s) at ua, for `rsqrt_neg`.
+    angle_a: f64,
+    /// R - w at ua, for `rsqrt_left`.
+    left_a: f64,
+    /// 1/sqrt(a)
+    inv_sqrt_a: f64,
+}
+
+impl Anchored {
+    /// Prepares the integrals from `ua`.
+    pub fn new(q: Quadratic, ua: f64) -> Self {
+        let form = match q.roots() {
+            Some((p, r, sd)) => Form::Roots {
+                p,
+                r,
+                sd,
+                dp: ua - p,
+                dr: ua - r,
+            },
+            None => Form::Atan {
+                delta: q.delta(),
+                wa: q.w(ua),
+            },
+        };
+        let mut an = Anchored {
+            q,
+            ua,
+            form,
+            qa: q.at(ua),
+            angle_a: 0.0,
+            left_a: 0.0,
+            inv_sqrt_a: 1.0 / q.a.sqrt(),
+        };
+        an.angle_a = an.angle(ua);
+        an.left_a = an.left(ua);
+        an
+    }
+
+    fn angle(&self, u: f64) -> f64 {
+        let q = &self.q;
+        q.w(u).atan2((-4.0 * q.a * q.at(u)).max(0.0).sqrt())
+    }
+
+    fn left(&self, u: f64) -> f64 {
+        let q = &self.q;
+        2.0 * (q.a * q.at(u)).max(0.0).sqrt() - q.w(u)
+    }
+
+    /// `(int_{ua}^{ub} du/q, int_{ua}^{ub} u du/q)`.
+    pub fn recip(&self, ub: f64) -> (f64, f64) {
+        let ua = self.ua;
+        if ua == ub {
+            return (0.0, 0.0);
+        }
+        match self.form {
+            Form::Roots { p, r, sd, dp, dr } => {
+                if ub.is_infinite() {
+                    // The u/q integral diverges like ln|u|/a.
+                    let i1 = (ub - ua).signum() * self.q.a.signum() * f64::INFINITY;
+                    return ((dp / dr).abs().ln() / sd, i1);
+                }
+                let (lr, lp) = (((ub - ua) / dr).ln_1p(), ((ub - ua) / dp).ln_1p());
+                ((lr - lp) / sd, (r * lr - p * lp) / sd)
+            }
+            Form::Atan { delta, wa } => {
+                let wb = self.q.w(ub);
+                let i0 = if delta > 0.0 && (delta + wa * wb) <= 0.0 {
+                    // The arctangents have opposite signs: no cancellation, and
+                    // the folded form would need a branch shift.
+                    let r = delta.sqrt();
+                    2.0 / r * ((wb / r).atan() - (wa / r).atan())
+                } else {
+                    // z = (wb - wa)/(Delta + wa wb), arranged to survive |wb| = inf.
+                    let (num, den) = if wb.abs() > wa.abs() {
+                        (1.0 - wa / wb, delta / wb + wa)
+                    } else {
+                        (wb / wa - 1.0, delta / wa + wb)
+                    };
+                    let z = num / den;
+                    2.0 * z * atanc(delta * z * z)
+                };
+                let log_ratio = (self.q.at(ub) / self.qa).abs().ln();
+                (i0, (log_ratio - self.q.b * i0) / (2.0 * self.q.a))
+            }
+        }
+    }
+
+    /// `int_{ua}^{ub} du / sqrt(-q)` (a > 0, q < 0 between the roots).
+    pub fn rsqrt_neg(&self, ub: f64) -> f64 {
+        (self.angle(ub) - self.angle_a) * self.inv_sqrt_a
+    }
+
+    /// `int_{ua}^{ub} du / sqrt(q)` (a > 0, q > 0, left of the vertex).
+    pub fn rsqrt_left(&self, ub: f64) -> f64 {
+        (self.left_a / self.left(ub)).ln() * self.inv_sqrt_a
     }
 }
 
