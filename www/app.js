@@ -66,7 +66,7 @@ function showIgnored(items) {
   const p = document.createElement("p");
   const strong = document.createElement("strong");
   strong.textContent = "Some URL parameters were ignored:";
-  p.append(strong, " they were not valid values in the supported range, so defaults are used.");
+  p.append(strong, " each was unknown, or not a valid value in the supported range, so the default is used.");
   const ul = document.createElement("ul");
   for (const item of items) {
     const li = document.createElement("li");
