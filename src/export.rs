@@ -23,7 +23,12 @@ pub fn trajectory_csv(models: &Models) -> String {
     out.push_str(CSV_HEADER);
     out.push('\n');
     for s in samples {
-        let a = models.analytic.state(s.theta);
+        // `+ 0.0` turns -0.0 into 0.0; tiny negatives are rounding (the
+        // analytic t at theta0 is -1e-17) and print as 0.
+        let a = models
+            .analytic
+            .state(s.theta)
+            .map(|v| if v.abs() < 1e-12 { 0.0 } else { v + 0.0 });
         // Writing to a String cannot fail.
         let _ = writeln!(
             out,

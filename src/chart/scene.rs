@@ -333,23 +333,37 @@ pub struct Row {
     pub analytic_t: f64,
 }
 
-/// `n` rows evenly spaced along the drawn RK4 trajectory.
+/// `n` rows for a lab-report table: the RK4 steps nearest to `n` times evenly
+/// spaced from the launch to the impact (actual integration steps, not
+/// interpolations), with the analytic x, y, t at the same theta.
 pub fn rows(models: &Models, n: usize) -> Vec<Row> {
-    spaced(&models.numeric.samples, n.clamp(2, 1000))
-        .map(|s| {
-            let a = models.analytic.state(s.theta);
-            Row {
-                t: s.t,
-                x: s.x,
-                y: s.y,
-                v: s.v,
-                theta: s.theta.to_degrees(),
-                analytic_x: a[0],
-                analytic_y: a[1],
-                analytic_t: a[2],
-            }
-        })
-        .collect()
+    let s = &models.numeric.samples;
+    let n = n.clamp(2, 1000);
+    let end = models.numeric.impact.t;
+    let mut out: Vec<Row> = Vec::with_capacity(n);
+    let mut i = 0;
+    for j in 0..n {
+        let target = end * j as f64 / (n - 1) as f64;
+        while i + 1 < s.len() && (s[i + 1].t - target).abs() <= (s[i].t - target).abs() {
+            i += 1;
+        }
+        let p = &s[i];
+        if out.last().is_some_and(|r| r.t == p.t) {
+            continue;
+        }
+        let a = models.analytic.state(p.theta);
+        out.push(Row {
+            t: p.t,
+            x: p.x,
+            y: p.y,
+            v: p.v,
+            theta: p.theta.to_degrees(),
+            analytic_x: a[0],
+            analytic_y: a[1],
+            analytic_t: a[2],
+        });
+    }
+    out
 }
 
 #[cfg(test)]
@@ -367,11 +381,15 @@ mod tests {
     }
 
     #[test]
-    fn rows_span_the_flight() {
+    fn rows_run_from_launch_to_impact() {
         let m = Models::new(&Launch::figure_4());
         let r = rows(&m, 25);
-        assert!((20..=26).contains(&r.len()), "{}", r.len());
+        assert_eq!(r.len(), 25);
         assert!(r.windows(2).all(|w| w[1].t > w[0].t && w[1].x > w[0].x));
+        assert_eq!((r[0].t, r[0].x, r[0].y), (0.0, 0.0, 0.0));
+        let last = r[24];
+        assert!((last.t - m.numeric.impact.t).abs() < 0.05, "{last:?}");
+        assert!(last.y.abs() < 2.0, "{last:?}");
     }
 
     #[test]

@@ -124,17 +124,20 @@ pub fn draw<DB: DrawingBackend>(
         style.px(4.0),
         style.line(style.foreground(), 1.5),
     ))?;
-    let label = format!("x_as = {x11:.1} m (11)");
-    let font = style.font(if narrow { 11.0 } else { 12.0 });
-    let (tw, _) = root.estimate_text_size(&label, &font).unwrap_or((0, 0));
-    let plot_px = chart.plotting_area().dim_in_pixel().0.max(1) as f64;
-    let span = xr.end - xr.start;
-    let tx = (x11 - (tw as f64 + style.px(6.0) as f64) / plot_px * span).max(xr.start);
-    chart.draw_series(std::iter::once(Text::new(
-        label,
-        (tx, yr.end - 0.04 * (yr.end - yr.start)),
-        font,
-    )))?;
+    // Labelled beside the line where there is room; the legend names it too.
+    if !narrow {
+        let label = format!("x_as = {x11:.1} m (11)");
+        let font = style.font(12.0);
+        let (tw, _) = root.estimate_text_size(&label, &font).unwrap_or((0, 0));
+        let plot_px = chart.plotting_area().dim_in_pixel().0.max(1) as f64;
+        let span = xr.end - xr.start;
+        let tx = (x11 - (tw as f64 + style.px(6.0) as f64) / plot_px * span).max(xr.start);
+        chart.draw_series(std::iter::once(Text::new(
+            label,
+            (tx, yr.end - 0.04 * (yr.end - yr.start)),
+            font,
+        )))?;
+    }
 
     // Apex (triangle) and impact (cross), RK4.
     let fg = style.foreground();
