@@ -1,104 +1,117 @@
 //! `cargo run --release --example figures -- OUT_DIR` (or `cargo xtask figures`):
 //! the paper's Figures 2-7 with the paper's parameters, as SVG files, drawn by
 //! the same chart code the widget uses on the canvas.
-#![cfg(not(target_arch = "wasm32"))]
 
-use plotters::prelude::*;
-use projectile_widget::chart::scene::{Overlays, Scene, Sweep};
-use projectile_widget::chart::{angle, approximation, sweep, trajectory, Style};
-use projectile_widget::physics::Launch;
-use projectile_widget::solution::Models;
-use std::path::{Path, PathBuf};
-use std::process::ExitCode;
+// SVG output needs plotters' svg_backend, a native-only dev-dependency
+// feature; on wasm32 this example is an empty program.
+#[cfg(not(target_arch = "wasm32"))]
+mod native {
+    use plotters::prelude::*;
+    use projectile_widget::chart::scene::{Overlays, Scene, Sweep};
+    use projectile_widget::chart::{angle, approximation, sweep, trajectory, Style};
+    use projectile_widget::physics::Launch;
+    use projectile_widget::solution::Models;
+    use std::path::{Path, PathBuf};
+    use std::process::ExitCode;
 
-const SIZE: (u32, u32) = (720, 520);
+    const SIZE: (u32, u32) = (720, 520);
 
-type Drawn = Result<(), String>;
+    type Drawn = Result<(), String>;
 
-fn svg(
-    dir: &Path,
-    name: &str,
-    draw: impl FnOnce(&DrawingArea<SVGBackend, plotters::coord::Shift>) -> Drawn,
-) -> Drawn {
-    let path = dir.join(format!("{name}.svg"));
-    let root = SVGBackend::new(&path, SIZE).into_drawing_area();
-    draw(&root)?;
-    println!("wrote {}", path.display());
-    Ok(())
-}
-
-fn launch(v0: f64, theta0: f64, k: f64) -> Result<Launch, String> {
-    Launch::new(v0, theta0, k, 9.81).map_err(|e| e.to_string())
-}
-
-fn run(dir: &Path) -> Drawn {
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    let style = Style::default();
-    let e = |err: plotters::drawing::DrawingAreaErrorKind<_>| err.to_string();
-
-    // Figure 2: y(x) at theta0 = 20, 50, 80 deg, V0 = 80 m/s, baseball k.
-    let m = Models::new(&launch(80.0, 50.0, 0.000625)?);
-    let scene = Scene::new(
-        &m,
-        Overlays {
-            vacuum: false,
-            compare: true,
-        },
-    );
-    svg(dir, "fig2-trajectories", |r| {
-        trajectory::draw(r, &scene, None, &style)
-            .map(|_| ())
-            .map_err(e)
-    })?;
-
-    // Figure 3: f and its approximations f2, f3 at theta0 = 60 deg.
-    let m = Models::new(&launch(120.0, 60.0, 0.000625)?);
-    let scene = Scene::new(&m, Overlays::default());
-    svg(dir, "fig3-approximation", |r| {
-        approximation::draw(r, &scene, &style).map_err(e)
-    })?;
-
-    // Figure 4: x(theta) and y(x), V0 = 120 m/s, theta0 = 45 deg, baseball k.
-    let m = Models::new(&launch(120.0, 45.0, 0.000625)?);
-    let scene = Scene::new(&m, Overlays::default());
-    svg(dir, "fig4-x-of-theta", |r| {
-        angle::draw(r, &scene, &style).map_err(e)
-    })?;
-    svg(dir, "fig4-trajectory", |r| {
-        trajectory::draw(r, &scene, None, &style)
-            .map(|_| ())
-            .map_err(e)
-    })?;
-
-    // Figures 5-7: x_as(theta0). Figure 5 has three launches on one plot in
-    // the paper; here each gets its own panel (its own axis, so the
-    // shuttlecock needs no factor 10).
-    for (name, v0, k) in [
-        ("fig5-baseball", 120.0, 0.000625),
-        ("fig5-tennis", 70.0, 0.002),
-        ("fig5-shuttlecock", 100.0, 0.022),
-        ("fig6-baseball", 55.0, 0.000625),
-        ("fig7-shuttlecock", 117.0, 0.022),
-    ] {
-        let l = launch(v0, 45.0, k)?;
-        let m = Models::new(&l);
-        let scene = Scene::new(&m, Overlays::default());
-        let s = Sweep::new(&l);
-        svg(dir, name, |r| sweep::draw(r, &s, &scene, &style).map_err(e))?;
+    fn svg(
+        dir: &Path,
+        name: &str,
+        draw: impl FnOnce(&DrawingArea<SVGBackend, plotters::coord::Shift>) -> Drawn,
+    ) -> Drawn {
+        let path = dir.join(format!("{name}.svg"));
+        let root = SVGBackend::new(&path, SIZE).into_drawing_area();
+        draw(&root)?;
+        println!("wrote {}", path.display());
+        Ok(())
     }
-    Ok(())
-}
 
-fn main() -> ExitCode {
-    let dir: PathBuf = std::env::args()
-        .nth(1)
-        .unwrap_or_else(|| "docs/figures".into())
-        .into();
-    match run(&dir) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(msg) => {
-            eprintln!("error: {msg}");
-            ExitCode::FAILURE
+    fn launch(v0: f64, theta0: f64, k: f64) -> Result<Launch, String> {
+        Launch::new(v0, theta0, k, 9.81).map_err(|e| e.to_string())
+    }
+
+    fn run(dir: &Path) -> Drawn {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        let style = Style::default();
+        let e = |err: plotters::drawing::DrawingAreaErrorKind<_>| err.to_string();
+
+        // Figure 2: y(x) at theta0 = 20, 50, 80 deg, V0 = 80 m/s, baseball k.
+        let m = Models::new(&launch(80.0, 50.0, 0.000625)?);
+        let scene = Scene::new(
+            &m,
+            Overlays {
+                vacuum: false,
+                compare: true,
+            },
+        );
+        svg(dir, "fig2-trajectories", |r| {
+            trajectory::draw(r, &scene, None, &style)
+                .map(|_| ())
+                .map_err(e)
+        })?;
+
+        // Figure 3: f and its approximations f2, f3 at theta0 = 60 deg.
+        let m = Models::new(&launch(120.0, 60.0, 0.000625)?);
+        let scene = Scene::new(&m, Overlays::default());
+        svg(dir, "fig3-approximation", |r| {
+            approximation::draw(r, &scene, &style).map_err(e)
+        })?;
+
+        // Figure 4: x(theta) and y(x), V0 = 120 m/s, theta0 = 45 deg, baseball k.
+        let m = Models::new(&launch(120.0, 45.0, 0.000625)?);
+        let scene = Scene::new(&m, Overlays::default());
+        svg(dir, "fig4-x-of-theta", |r| {
+            angle::draw(r, &scene, &style).map_err(e)
+        })?;
+        svg(dir, "fig4-trajectory", |r| {
+            trajectory::draw(r, &scene, None, &style)
+                .map(|_| ())
+                .map_err(e)
+        })?;
+
+        // Figures 5-7: x_as(theta0). Figure 5 has three launches on one plot in
+        // the paper; here each gets its own panel (its own axis, so the
+        // shuttlecock needs no factor 10).
+        for (name, v0, k) in [
+            ("fig5-baseball", 120.0, 0.000625),
+            ("fig5-tennis", 70.0, 0.002),
+            ("fig5-shuttlecock", 100.0, 0.022),
+            ("fig6-baseball", 55.0, 0.000625),
+            ("fig7-shuttlecock", 117.0, 0.022),
+        ] {
+            let l = launch(v0, 45.0, k)?;
+            let m = Models::new(&l);
+            let scene = Scene::new(&m, Overlays::default());
+            let s = Sweep::new(&l);
+            svg(dir, name, |r| sweep::draw(r, &s, &scene, &style).map_err(e))?;
+        }
+        Ok(())
+    }
+
+    pub fn main() -> ExitCode {
+        let dir: PathBuf = std::env::args()
+            .nth(1)
+            .unwrap_or_else(|| "docs/figures".into())
+            .into();
+        match run(&dir) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(msg) => {
+                eprintln!("error: {msg}");
+                ExitCode::FAILURE
+            }
         }
     }
 }
+
+#[cfg(not(target_arch = "wasm32"))]
+fn main() -> std::process::ExitCode {
+    native::main()
+}
+
+#[cfg(target_arch = "wasm32")]
+fn main() {}

@@ -2,7 +2,7 @@
 //! with the asymptote (the paper's Figure 4, left).
 
 use super::scene::Scene;
-use super::{legend, mesh, padded, Corner, DrawResult, Style, Swatch};
+use super::{legend, mesh, padded, DrawResult, Style, Swatch};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -18,13 +18,19 @@ pub fn draw<DB: DrawingBackend>(
     let th0 = scene.launch.theta0_deg();
     let xr = -90.0..th0;
     let yr = padded(0.0, x11.max(x_rk4), 0.05);
-    let mut chart = ChartBuilder::on(root)
+    let (num, ana, fg) = (style.numeric(), style.analytic(), style.foreground());
+    let entries = [
+        ("RK4".to_string(), Swatch::Line(num, 2.5)),
+        ("analytic (10)".to_string(), Swatch::Dots(ana)),
+        (format!("x_as = {x_rk4:.1} m"), Swatch::Dashed(fg, 1.5)),
+    ];
+    let area = legend(root, style, &entries)?;
+    let mut chart = ChartBuilder::on(&area)
         .margin(style.px(10.0))
         .x_label_area_size(style.px(if narrow { 34.0 } else { 40.0 }))
         .y_label_area_size(style.px(if narrow { 44.0 } else { 56.0 }))
         .build_cartesian_2d(xr.clone(), yr.clone())?;
     mesh(&mut chart, style, narrow, "θ, deg", "x, m")?;
-    let (num, ana, fg) = (style.numeric(), style.analytic(), style.foreground());
     chart.draw_series(DashedLineSeries::new(
         [(xr.start, x_rk4), (xr.end, x_rk4)],
         style.px(8.0),
@@ -41,17 +47,6 @@ pub fn draw<DB: DrawingBackend>(
             .angle_analytic
             .iter()
             .map(|&p| Circle::new(p, dot, ana.filled())),
-    )?;
-    let entries = [
-        ("RK4".to_string(), Swatch::Line(num, 2.5)),
-        ("analytic (10)".to_string(), Swatch::Dots(ana)),
-        (format!("x_as = {x_rk4:.1} m"), Swatch::Dashed(fg, 1.5)),
-    ];
-    legend(
-        &chart.plotting_area().strip_coord_spec(),
-        style,
-        Corner::LowerLeft,
-        &entries,
     )?;
     root.present()
 }

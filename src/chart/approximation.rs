@@ -2,7 +2,7 @@
 //! (-90 deg, theta1], with theta1 marked (the paper's Figure 3).
 
 use super::scene::Scene;
-use super::{legend, mesh, padded, Corner, DrawResult, Style, Swatch};
+use super::{legend, mesh, padded, DrawResult, Style, Swatch};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -25,14 +25,20 @@ pub fn draw<DB: DrawingBackend>(
         });
     let xr = scene.f_floor..th0;
     let yr = padded(lo, hi, 0.05);
-    let mut chart = ChartBuilder::on(root)
+    let (fg, muted) = (style.foreground(), style.muted());
+    let (c2, c3) = (style.analytic(), style.numeric());
+    let entries = [
+        ("f(θ), exact (2)".to_string(), Swatch::Line(fg, 2.0)),
+        ("f2 (4) on [θ1, θ0]".to_string(), Swatch::Dashed(c2, 2.5)),
+        ("f3 (9) below θ1".to_string(), Swatch::Dotted(c3, 3.0)),
+    ];
+    let area = legend(root, style, &entries)?;
+    let mut chart = ChartBuilder::on(&area)
         .margin(style.px(10.0))
         .x_label_area_size(style.px(if narrow { 34.0 } else { 40.0 }))
         .y_label_area_size(style.px(if narrow { 44.0 } else { 56.0 }))
         .build_cartesian_2d(xr, yr.clone())?;
     mesh(&mut chart, style, narrow, "θ, deg", "f(θ)")?;
-    let (fg, muted) = (style.foreground(), style.muted());
-    let (c2, c3) = (style.analytic(), style.numeric());
     chart.draw_series(DashedLineSeries::new(
         [(scene.theta1, yr.start), (scene.theta1, yr.end)],
         style.px(4.0),
@@ -60,16 +66,5 @@ pub fn draw<DB: DrawingBackend>(
         style.px(3.0),
         style.line(c3, 3.0),
     ))?;
-    let entries = [
-        ("f(θ), exact (2)".to_string(), Swatch::Line(fg, 2.0)),
-        ("f2 (4) on [θ1, θ0]".to_string(), Swatch::Dashed(c2, 2.5)),
-        ("f3 (9) below θ1".to_string(), Swatch::Dotted(c3, 3.0)),
-    ];
-    legend(
-        &chart.plotting_area().strip_coord_spec(),
-        style,
-        Corner::LowerRight,
-        &entries,
-    )?;
     root.present()
 }

@@ -110,7 +110,7 @@ impl Style {
     }
     /// A text style of `size` CSS px.
     pub fn font(&self, size: f64) -> TextStyle<'static> {
-        ("sans-serif", size * self.scale)
+        (FontFamily::SansSerif, size * self.scale)
             .into_font()
             .color(&self.foreground())
     }
@@ -234,68 +234,51 @@ pub enum Swatch {
     Cross(RGBColor),
 }
 
-/// A corner of the plotting area.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Corner {
-    /// Top left.
-    UpperLeft,
-    /// Top right.
-    UpperRight,
-    /// Bottom left.
-    LowerLeft,
-    /// Bottom right.
-    LowerRight,
-}
-
-/// Draws a legend box in a corner of `area` (the chart's plotting area in pixel
-/// coordinates, from `chart.plotting_area().strip_coord_spec()`).
+/// Draws the legend as a band across the top of `root`, entries flowing left
+/// to right and wrapping, and returns the area below it for the chart. A band
+/// outside the plot never covers data, at any width.
 ///
 /// plotters' own `configure_series_labels` sizes its box with a font lookup
 /// that, on wasm32, appends a styled `<span>` to the document per label (a
 /// forced layout, and blocked by a strict CSP); this one asks the backend.
 pub fn legend<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
+    root: &DrawingArea<DB, Shift>,
     style: &Style,
-    corner: Corner,
     entries: &[(String, Swatch)],
-) -> DrawResult<DB> {
+) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
     let font = style.font(12.0);
     let s = style.scale;
-    let (pad, swatch_w, gap) = ((6.0 * s) as i32, (22.0 * s) as i32, (6.0 * s) as i32);
-    let row_h = (17.0 * s) as i32;
-    let mut text_w = 0;
-    for (label, _) in entries {
-        text_w = text_w.max(area.estimate_text_size(label, &font)?.0 as i32);
+    let (pad, swatch_w, gap, spacing) = (
+        (10.0 * s) as i32,
+        (22.0 * s) as i32,
+        (5.0 * s) as i32,
+        (14.0 * s) as i32,
+    );
+    let row_h = (18.0 * s) as i32;
+    let width = root.dim_in_pixel().0 as i32;
+    // Lay out: (entry, x, row).
+    let mut placed = Vec::with_capacity(entries.len());
+    let (mut x, mut row) = (pad, 0);
+    for (i, (label, _)) in entries.iter().enumerate() {
+        let w = swatch_w + gap + root.estimate_text_size(label, &font)?.0 as i32;
+        if x > pad && x + w > width - pad {
+            x = pad;
+            row += 1;
+        }
+        placed.push((i, x, row));
+        x += w + spacing;
     }
-    let w = 2 * pad + swatch_w + gap + text_w;
-    let h = 2 * pad + row_h * entries.len() as i32;
-    let (aw, ah) = area.dim_in_pixel();
-    let (aw, ah) = (aw as i32, ah as i32);
-    let margin = (8.0 * s) as i32;
-    let x0 = match corner {
-        Corner::UpperLeft | Corner::LowerLeft => margin,
-        _ => aw - w - margin,
-    };
-    let y0 = match corner {
-        Corner::UpperLeft | Corner::UpperRight => margin,
-        _ => ah - h - margin,
-    };
-    area.draw(&Rectangle::new(
-        [(x0, y0), (x0 + w, y0 + h)],
-        style.background().mix(0.9).filled(),
-    ))?;
-    area.draw(&Rectangle::new(
-        [(x0, y0), (x0 + w, y0 + h)],
-        style.line(style.muted(), 1.0),
-    ))?;
-    for (i, (label, swatch)) in entries.iter().enumerate() {
-        let cy = y0 + pad + row_h * i as i32 + row_h / 2;
-        let (sx0, sx1) = (x0 + pad, x0 + pad + swatch_w);
+    let height = (row + 1) * row_h + (6.0 * s) as i32;
+    let (band, rest) = root.split_vertically(height as u32);
+    for (i, x0, row) in placed {
+        let (label, swatch) = &entries[i];
+        let cy = (4.0 * s) as i32 + row * row_h + row_h / 2;
+        let (sx0, sx1) = (x0, x0 + swatch_w);
         let dash = |color: RGBColor, width: f64, on: i32, off: i32| -> DrawResult<DB> {
             let mut x = sx0;
             while x < sx1 {
                 let end = (x + on).min(sx1);
-                area.draw(&PathElement::new(
+                band.draw(&PathElement::new(
                     vec![(x, cy), (end, cy)],
                     style.line(color, width),
                 ))?;
@@ -304,7 +287,7 @@ pub fn legend<DB: DrawingBackend>(
             Ok(())
         };
         match *swatch {
-            Swatch::Line(c, w) => area.draw(&PathElement::new(
+            Swatch::Line(c, w) => band.draw(&PathElement::new(
                 vec![(sx0, cy), (sx1, cy)],
                 style.line(c, w),
             ))?,
@@ -313,21 +296,21 @@ pub fn legend<DB: DrawingBackend>(
             Swatch::Dots(c) => {
                 for k in 0..3 {
                     let x = sx0 + (3.0 * s) as i32 + k * (8.0 * s) as i32;
-                    area.draw(&Circle::new((x, cy), style.px(2.5), c.filled()))?;
+                    band.draw(&Circle::new((x, cy), style.px(2.5), c.filled()))?;
                 }
             }
-            Swatch::Triangle(c) => area.draw(&TriangleMarker::new(
+            Swatch::Triangle(c) => band.draw(&TriangleMarker::new(
                 ((sx0 + sx1) / 2, cy),
                 style.px(5.0) as i32,
                 c.filled(),
             ))?,
-            Swatch::Cross(c) => area.draw(&Cross::new(
+            Swatch::Cross(c) => band.draw(&Cross::new(
                 ((sx0 + sx1) / 2, cy),
                 style.px(5.0) as i32,
                 style.line(c, 2.0),
             ))?,
         }
-        area.draw(&Text::new(
+        band.draw(&Text::new(
             label.clone(),
             (sx1 + gap, cy),
             font.clone().pos(plotters::style::text_anchor::Pos::new(
@@ -336,5 +319,5 @@ pub fn legend<DB: DrawingBackend>(
             )),
         ))?;
     }
-    Ok(())
+    Ok(rest)
 }

@@ -197,11 +197,14 @@ impl Scene {
         };
         let vacuum = if overlays.vacuum {
             let (v0, th, g) = (l.v0(), l.theta0(), l.g());
+            // Over the drag trajectory's own x range (to 1.06 x_as, the chart's
+            // right edge): in vacuum the ball would fly far past it.
             let range = v0 * v0 * (2.0 * th).sin() / g;
+            let x_end = (1.06 * n.asymptote.max(a.asymptote_11())).min(1.3 * range);
             let (c, t) = (th.cos(), th.tan());
             (0..=100)
                 .map(|i| {
-                    let x = range * 1.3 * i as f64 / 100.0;
+                    let x = x_end * i as f64 / 100.0;
                     (x, x * t - g * x * x / (2.0 * v0 * v0 * c * c))
                 })
                 .collect()

@@ -2,7 +2,7 @@
 //! current theta0 marked (the paper's Figures 5-7).
 
 use super::scene::{Scene, Sweep};
-use super::{legend, mesh, padded, Corner, DrawResult, Style, Swatch, GREEN, PURPLE};
+use super::{legend, mesh, padded, DrawResult, Style, Swatch, GREEN, PURPLE};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -27,13 +27,20 @@ pub fn draw<DB: DrawingBackend>(
         .iter()
         .fold(0.0f64, |m, p| m.min(p.1))
         .max(-0.5 * hi);
-    let mut chart = ChartBuilder::on(root)
+    let (fg, ana, muted) = (style.foreground(), style.analytic(), style.muted());
+    let entries = [
+        ("exact (3)".to_string(), Swatch::Line(fg, 2.5)),
+        ("formula (11)".to_string(), Swatch::Dots(ana)),
+        ("formula (12)".to_string(), Swatch::Dashed(GREEN, 2.0)),
+        ("formula (13)".to_string(), Swatch::Dotted(PURPLE, 2.5)),
+    ];
+    let area = legend(root, style, &entries)?;
+    let mut chart = ChartBuilder::on(&area)
         .margin(style.px(10.0))
         .x_label_area_size(style.px(if narrow { 34.0 } else { 40.0 }))
         .y_label_area_size(style.px(if narrow { 44.0 } else { 56.0 }))
         .build_cartesian_2d(0.0..90.0, padded(lo, hi, 0.06))?;
     mesh(&mut chart, style, narrow, "θ0, deg", "x_as, m")?;
-    let (fg, ana, muted) = (style.foreground(), style.analytic(), style.muted());
     let th0 = scene.launch.theta0_deg();
     chart.draw_series(LineSeries::new(
         [(th0, lo), (th0, hi * 1.03)],
@@ -74,17 +81,5 @@ pub fn draw<DB: DrawingBackend>(
         (th0, hi * 1.03),
         style.font(11.0),
     )))?;
-    let entries = [
-        ("exact (3)".to_string(), Swatch::Line(fg, 2.5)),
-        ("formula (11)".to_string(), Swatch::Dots(ana)),
-        ("formula (12)".to_string(), Swatch::Dashed(GREEN, 2.0)),
-        ("formula (13)".to_string(), Swatch::Dotted(PURPLE, 2.5)),
-    ];
-    legend(
-        &chart.plotting_area().strip_coord_spec(),
-        style,
-        Corner::LowerLeft,
-        &entries,
-    )?;
     root.present()
 }

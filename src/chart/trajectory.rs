@@ -30,7 +30,7 @@ impl Frame {
         )
     }
 }
-use super::{clip_below, legend, mesh, Corner, Style, Swatch};
+use super::{clip_below, legend, mesh, Style, Swatch};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -58,24 +58,50 @@ pub fn draw<DB: DrawingBackend>(
     // Show a stretch below the ground so the approach to the asymptote is visible.
     let y_min = -0.45 * y_max.max(0.25 * x_max);
     let xr = 0.0..x_max * 1.06;
-    // Headroom above the apex for the legend (upper left).
-    let yr = y_min..y_max * 1.75;
-    let mut chart = ChartBuilder::on(root)
+    // Headroom above the apex for the x_as label.
+    let yr = y_min..y_max * 1.15;
+    let (num, ana, fg, muted) = (
+        style.numeric(),
+        style.analytic(),
+        style.foreground(),
+        style.muted(),
+    );
+    let mut entries = vec![
+        ("RK4".to_string(), Swatch::Line(num, 2.5)),
+        ("analytic (10)".to_string(), Swatch::Dots(ana)),
+        (
+            format!("apex H = {:.1} m", scene.apex.y),
+            Swatch::Triangle(fg),
+        ),
+        (
+            format!("impact L = {:.1} m", scene.impact_x),
+            Swatch::Cross(fg),
+        ),
+        (
+            format!("asymptote (11) {x11:.1} m"),
+            Swatch::Dashed(fg, 1.5),
+        ),
+    ];
+    if !scene.vacuum.is_empty() {
+        entries.push(("vacuum parabola".into(), Swatch::Dashed(muted, 1.5)));
+    }
+    if !scene.compare.is_empty() {
+        entries.push(("θ0 = 20°, 50°, 80°".into(), Swatch::Line(muted, 1.5)));
+    }
+    let area = legend(root, style, &entries)?;
+    let mut chart = ChartBuilder::on(&area)
         .margin(style.px(10.0))
         .x_label_area_size(style.px(if narrow { 34.0 } else { 40.0 }))
         .y_label_area_size(style.px(if narrow { 44.0 } else { 56.0 }))
         .build_cartesian_2d(xr.clone(), yr.clone())?;
     mesh(&mut chart, style, narrow, "x, m", "y, m")?;
 
-    let muted = style.muted();
     chart.draw_series(LineSeries::new(
         [(xr.start, 0.0), (xr.end, 0.0)],
         style.line(muted, 1.0),
     ))?;
 
     let floor = yr.start;
-    let num = style.numeric();
-    let ana = style.analytic();
     let dot = style.px(if narrow { 2.0 } else { 2.5 });
     for c in &scene.compare {
         chart.draw_series(LineSeries::new(
@@ -124,23 +150,26 @@ pub fn draw<DB: DrawingBackend>(
         style.px(4.0),
         style.line(style.foreground(), 1.5),
     ))?;
-    // Labelled beside the line where there is room; the legend names it too.
-    if !narrow {
+    // Labelled beside the line when that clears the apex marker; the legend
+    // names it with its value either way.
+    {
         let label = format!("x_as = {x11:.1} m (11)");
-        let font = style.font(12.0);
+        let font = style.font(if narrow { 11.0 } else { 12.0 });
         let (tw, _) = root.estimate_text_size(&label, &font).unwrap_or((0, 0));
         let plot_px = chart.plotting_area().dim_in_pixel().0.max(1) as f64;
         let span = xr.end - xr.start;
-        let tx = (x11 - (tw as f64 + style.px(6.0) as f64) / plot_px * span).max(xr.start);
-        chart.draw_series(std::iter::once(Text::new(
-            label,
-            (tx, yr.end - 0.04 * (yr.end - yr.start)),
-            font,
-        )))?;
+        let tx = x11 - (tw as f64 + style.px(6.0) as f64) / plot_px * span;
+        let clear = tx > scene.apex.x + 12.0 * style.scale / plot_px * span;
+        if clear {
+            chart.draw_series(std::iter::once(Text::new(
+                label,
+                (tx, yr.end - 0.04 * (yr.end - yr.start)),
+                font,
+            )))?;
+        }
     }
 
     // Apex (triangle) and impact (cross), RK4.
-    let fg = style.foreground();
     let marker = style.px(6.0) as i32;
     chart.draw_series(std::iter::once(TriangleMarker::new(
         (scene.apex.x, scene.apex.y),
@@ -166,30 +195,6 @@ pub fn draw<DB: DrawingBackend>(
         x: xr.clone(),
         y: yr.clone(),
     };
-    let mut entries = vec![
-        ("RK4".to_string(), Swatch::Line(num, 2.5)),
-        ("analytic (10)".to_string(), Swatch::Dots(ana)),
-        (
-            format!("apex H = {:.1} m", scene.apex.y),
-            Swatch::Triangle(fg),
-        ),
-        (
-            format!("impact L = {:.1} m", scene.impact_x),
-            Swatch::Cross(fg),
-        ),
-    ];
-    if !scene.vacuum.is_empty() {
-        entries.push(("vacuum parabola".into(), Swatch::Dashed(muted, 1.5)));
-    }
-    if !scene.compare.is_empty() {
-        entries.push(("θ0 = 20°, 50°, 80°".into(), Swatch::Line(muted, 1.5)));
-    }
-    legend(
-        &chart.plotting_area().strip_coord_spec(),
-        style,
-        Corner::UpperLeft,
-        &entries,
-    )?;
     root.present()?;
     Ok(frame)
 }
