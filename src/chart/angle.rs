@@ -2,7 +2,7 @@
 //! with the asymptote (the paper's Figure 4, left).
 
 use super::scene::Scene;
-use super::{legend, mesh, padded, DrawResult, Style, Swatch};
+use super::{axes, legend, padded, DrawResult, Style, Swatch};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -25,12 +25,13 @@ pub fn draw<DB: DrawingBackend>(
         (format!("x_as = {x_rk4:.1} m"), Swatch::Dashed(fg, 1.5)),
     ];
     let area = legend(root, style, &entries)?;
-    let mut chart = ChartBuilder::on(&area)
-        .margin(style.px(10.0))
-        .x_label_area_size(style.px(if narrow { 34.0 } else { 40.0 }))
-        .y_label_area_size(style.px(if narrow { 44.0 } else { 56.0 }))
-        .build_cartesian_2d(xr.clone(), yr.clone())?;
-    mesh(&mut chart, style, narrow, "θ, deg", "x, m")?;
+    let mut chart = axes(
+        &area,
+        style,
+        narrow,
+        (xr.clone(), yr.clone()),
+        ("θ, deg", "x, m"),
+    )?;
     chart.draw_series(DashedLineSeries::new(
         [(xr.start, x_rk4), (xr.end, x_rk4)],
         style.px(8.0),

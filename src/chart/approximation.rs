@@ -2,7 +2,7 @@
 //! (-90 deg, theta1], with theta1 marked (the paper's Figure 3).
 
 use super::scene::Scene;
-use super::{legend, mesh, padded, DrawResult, Style, Swatch};
+use super::{axes, legend, padded, DrawResult, Style, Swatch};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -33,12 +33,7 @@ pub fn draw<DB: DrawingBackend>(
         ("f3 (9) below θ1".to_string(), Swatch::Dotted(c3, 3.0)),
     ];
     let area = legend(root, style, &entries)?;
-    let mut chart = ChartBuilder::on(&area)
-        .margin(style.px(10.0))
-        .x_label_area_size(style.px(if narrow { 34.0 } else { 40.0 }))
-        .y_label_area_size(style.px(if narrow { 44.0 } else { 56.0 }))
-        .build_cartesian_2d(xr, yr.clone())?;
-    mesh(&mut chart, style, narrow, "θ, deg", "f(θ)")?;
+    let mut chart = axes(&area, style, narrow, (xr, yr.clone()), ("θ, deg", "f(θ)"))?;
     chart.draw_series(DashedLineSeries::new(
         [(scene.theta1, yr.start), (scene.theta1, yr.end)],
         style.px(4.0),

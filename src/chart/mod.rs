@@ -12,8 +12,10 @@ pub mod scene;
 pub mod sweep;
 pub mod trajectory;
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use std::ops::Range;
 
 /// The error of a drawing call.
 pub type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
@@ -161,20 +163,20 @@ pub fn clip_below(points: &[(f64, f64)], floor: f64) -> Vec<(f64, f64)> {
     out
 }
 
-/// Draws the mesh with axis descriptions and returns nothing; shared by all charts.
-pub fn mesh<'a, DB: DrawingBackend + 'a, X, Y>(
-    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+/// The chart's axes on `area`: data ranges, label areas sized for the width,
+/// and the mesh with its axis descriptions. Shared by every chart.
+pub fn axes<'a, DB: DrawingBackend + 'a>(
+    area: &'a DrawingArea<DB, Shift>,
     style: &Style,
     narrow: bool,
-    x_desc: &str,
-    y_desc: &str,
-) -> DrawResult<DB>
-where
-    X: plotters::coord::ranged1d::Ranged<ValueType = f64>
-        + plotters::coord::ranged1d::ValueFormatter<f64>,
-    Y: plotters::coord::ranged1d::Ranged<ValueType = f64>
-        + plotters::coord::ranged1d::ValueFormatter<f64>,
-{
+    (xr, yr): (Range<f64>, Range<f64>),
+    (x_desc, y_desc): (&str, &str),
+) -> Result<Chart<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let mut chart = ChartBuilder::on(area)
+        .margin(style.px(10.0))
+        .x_label_area_size(style.px(if narrow { 34.0 } else { 40.0 }))
+        .y_label_area_size(style.px(if narrow { 44.0 } else { 56.0 }))
+        .build_cartesian_2d(xr, yr)?;
     let fmt = |v: &f64| short(*v);
     chart
         .configure_mesh()
@@ -190,8 +192,12 @@ where
         .bold_line_style(style.line(style.grid(), 1.0))
         .light_line_style(TRANSPARENT)
         .set_all_tick_mark_size(style.px(4.0))
-        .draw()
+        .draw()?;
+    Ok(chart)
 }
+
+/// A chart with f64 axes.
+pub type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 /// A tick label: no trailing zeros, at most 4 significant digits.
 pub fn short(v: f64) -> String {

@@ -2,7 +2,7 @@
 //! current theta0 marked (the paper's Figures 5-7).
 
 use super::scene::{Scene, Sweep};
-use super::{legend, mesh, padded, DrawResult, Style, Swatch, GREEN, PURPLE};
+use super::{axes, legend, padded, DrawResult, Style, Swatch, GREEN, PURPLE};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -35,12 +35,13 @@ pub fn draw<DB: DrawingBackend>(
         ("formula (13)".to_string(), Swatch::Dotted(PURPLE, 2.5)),
     ];
     let area = legend(root, style, &entries)?;
-    let mut chart = ChartBuilder::on(&area)
-        .margin(style.px(10.0))
-        .x_label_area_size(style.px(if narrow { 34.0 } else { 40.0 }))
-        .y_label_area_size(style.px(if narrow { 44.0 } else { 56.0 }))
-        .build_cartesian_2d(0.0..90.0, padded(lo, hi, 0.06))?;
-    mesh(&mut chart, style, narrow, "θ0, deg", "x_as, m")?;
+    let mut chart = axes(
+        &area,
+        style,
+        narrow,
+        (0.0..90.0, padded(lo, hi, 0.06)),
+        ("θ0, deg", "x_as, m"),
+    )?;
     let th0 = scene.launch.theta0_deg();
     chart.draw_series(LineSeries::new(
         [(th0, lo), (th0, hi * 1.03)],

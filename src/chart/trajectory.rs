@@ -30,7 +30,7 @@ impl Frame {
         )
     }
 }
-use super::{clip_below, legend, mesh, Style, Swatch};
+use super::{axes, clip_below, legend, Style, Swatch};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -89,12 +89,13 @@ pub fn draw<DB: DrawingBackend>(
         entries.push(("θ0 = 20°, 50°, 80°".into(), Swatch::Line(muted, 1.5)));
     }
     let area = legend(root, style, &entries)?;
-    let mut chart = ChartBuilder::on(&area)
-        .margin(style.px(10.0))
-        .x_label_area_size(style.px(if narrow { 34.0 } else { 40.0 }))
-        .y_label_area_size(style.px(if narrow { 44.0 } else { 56.0 }))
-        .build_cartesian_2d(xr.clone(), yr.clone())?;
-    mesh(&mut chart, style, narrow, "x, m", "y, m")?;
+    let mut chart = axes(
+        &area,
+        style,
+        narrow,
+        (xr.clone(), yr.clone()),
+        ("x, m", "y, m"),
+    )?;
 
     chart.draw_series(LineSeries::new(
         [(xr.start, 0.0), (xr.end, 0.0)],
