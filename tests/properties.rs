@@ -1,6 +1,6 @@
 #![cfg(not(target_arch = "wasm32"))]
 //! Properties that must hold for every launch of the supported domain
-//! (V0 sqrt(k) in [0.01, 100], theta0 in [0.5, 89.5] deg, g in [0.1, 100],
+//! (V0 sqrt(k) in [0.003, 100], theta0 in [0.5, 89.5] deg, g in [0.1, 100],
 //! k in [1e-5, 0.1]), checked by proptest on random launches, plus the
 //! validation of arbitrary f64 input and a few launches outside the domain.
 //!
@@ -33,7 +33,7 @@ fn config(cases: u32) -> Config {
 /// theta0 uniform in degrees, g log-uniform (the problem depends on g only
 /// through the length scale 1/(g k), so log-uniform covers both ends).
 fn launch() -> impl Strategy<Value = Launch> {
-    (-2.0f64..=2.0, 0.5f64..=89.5, -1.0f64..=2.0, -5.0f64..=-1.0).prop_map(
+    (-2.53f64..=2.0, 0.5f64..=89.5, -1.0f64..=2.0, -5.0f64..=-1.0).prop_map(
         |(log_ratio, theta0, log_g, log_k)| {
             let k = 10f64.powf(log_k);
             let v0 = 10f64.powf(log_ratio) / k.sqrt();
@@ -385,5 +385,19 @@ fn solve_is_finite_at_every_corner_of_the_accepted_range() {
     ] {
         let e = solve(v0, theta0, k, g, &[]).expect_err("outside the supported range");
         assert!(e.to_string().contains("outside the supported range"), "{e}");
+    }
+}
+
+/// The angle the user gives is the angle echoed and compared: a degrees ->
+/// radians -> degrees round trip turned 30 into 29.999999999999996, and then
+/// `at = [theta0]` was rejected as above theta0 (review finding).
+#[test]
+fn theta0_is_echoed_exactly_and_at_theta0_is_accepted() {
+    for i in 1..1790 {
+        let th = i as f64 * 0.05;
+        let s =
+            solve(55.0, th, 0.000625, 9.81, &[th]).unwrap_or_else(|e| panic!("theta0 = {th}: {e}"));
+        assert_eq!(s.params.theta0, th);
+        assert_eq!(s.at[0].theta, th);
     }
 }

@@ -265,7 +265,7 @@ function chartMarkup(id, name) {
               <thead><tr><th scope="col"><span class="visually-hidden">Method</span></th><th scope="col" class="num"><i>t</i>, s</th><th scope="col" class="num"><i>x</i>, m</th><th scope="col" class="num"><i>y</i>, m</th><th scope="col" class="num"><i>V</i>, m/s</th></tr></thead>
               <tbody>
                 <tr><th scope="row">RK4</th><td class="num" data-probe="t">—</td><td class="num" data-probe="x">—</td><td class="num" data-probe="y">—</td><td class="num" data-probe="v">—</td></tr>
-                <tr><th scope="row">(10)</th><td class="num" data-probe="analytic.t">—</td><td class="num" data-probe="analytic.x">—</td><td class="num" data-probe="analytic.y">—</td><td class="num" data-probe="analytic.v"><span aria-hidden="true">—</span><span class="visually-hidden">not given by formulas (10)</span></td></tr>
+                <tr><th scope="row">(10)</th><td class="num" data-probe="analytic.t">—</td><td class="num" data-probe="analytic.x">—</td><td class="num" data-probe="analytic.y">—</td><td class="num" data-probe="analytic.v">—</td></tr>
               </tbody>
             </table>
           </div>
@@ -868,6 +868,7 @@ class Instance {
       "analytic.t": () => fmtMeasure(val("analytic.t")),
       "analytic.x": () => fmtMeasure(val("analytic.x")),
       "analytic.y": () => fmtMeasure(val("analytic.y")),
+      "analytic.v": () => fmtMeasure(val("analytic.v")),
     };
     for (const el of panel.querySelectorAll("[data-probe]")) {
       const f = fmt[el.dataset.probe];

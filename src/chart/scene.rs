@@ -282,7 +282,21 @@ pub struct Probe {
     /// Slope angle, degrees.
     pub theta: f64,
     /// The analytic model at the same theta.
-    pub analytic: Point,
+    pub analytic: ProbeAnalytic,
+}
+
+/// The analytic side of a probe: x, y, t by (10), and V by the closed form (2),
+/// which the analytic model takes as exact (only f(theta) is approximated).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct ProbeAnalytic {
+    /// m
+    pub x: f64,
+    /// m
+    pub y: f64,
+    /// s
+    pub t: f64,
+    /// m/s
+    pub v: f64,
 }
 
 /// The RK4 state at slope angle `theta_deg`, linearly interpolated between the
@@ -306,11 +320,17 @@ pub fn probe(models: &Models, theta_deg: f64) -> Option<Probe> {
         x: lerp(a.x, b.x),
         y: lerp(a.y, b.y),
         v: lerp(a.v, b.v),
-        theta: th.to_degrees(),
-        analytic: Point {
+        // The angle as given unless it was clamped (no radian round trip).
+        theta: if th == theta_deg.to_radians() {
+            theta_deg
+        } else {
+            th.to_degrees()
+        },
+        analytic: ProbeAnalytic {
             x: an[0],
             y: an[1],
             t: an[2],
+            v: models.exact.speed(th),
         },
     })
 }

@@ -74,9 +74,19 @@ pub enum ParamError {
         /// The value given.
         value: f64,
     },
+    /// V0 sqrt(k) = V0/V_term outside [1e-4, 1e4]: physically valid, but the
+    /// models are not computed for it in f64 (a property of v0 and k together).
+    SpeedRatio {
+        /// V0, m/s.
+        v0: f64,
+        /// k, s^2/m^2.
+        k: f64,
+        /// V0 sqrt(k).
+        ratio: f64,
+    },
     /// Physically valid, but outside what the models are computed for in
     /// f64: theta0 within 1e-6 deg of 0 or 90 (alpha1, alpha2 and the RK4
-    /// apex lose every digit), V0 sqrt(k) outside [1e-4, 1e4], or k or g
+    /// apex lose every digit), or k or g
     /// outside [1e-50, 1e50] (lengths such as 1/(g k) and the products in (13)
     /// would overflow).
     Unsupported {
@@ -96,6 +106,7 @@ impl ParamError {
             ParamError::NotFinite { param, .. }
             | ParamError::OutOfRange { param, .. }
             | ParamError::Unsupported { param, .. } => param,
+            ParamError::SpeedRatio { .. } => Param::V0,
         }
     }
 }
@@ -121,6 +132,14 @@ impl fmt::Display for ParamError {
                 "{param} = {} is outside the supported range: {range}",
                 Shown(value)
             ),
+            ParamError::SpeedRatio { v0, k, ratio } => write!(
+                f,
+                "v0 = {} m/s with k = {} s^2/m^2 gives v0 * sqrt(k) = V0/V_term = {}, \
+                 outside the supported range [1e-4, 1e4]",
+                Shown(v0),
+                Shown(k),
+                Shown(ratio)
+            ),
         }
     }
 }
@@ -141,7 +160,11 @@ impl fmt::Display for Shown {
     }
 }
 
-/// A validated launch: V0 (m/s), theta0 (stored in radians), k (s^2/m^2), g (m/s^2).
+/// A validated launch: V0 (m/s), theta0 (degrees as given, and radians), k (s^2/m^2), g (m/s^2).
+///
+/// The angle is kept in both units: `to_radians().to_degrees()` does not
+/// round-trip (30 comes back as 29.999999999999996), and the API echoes and
+/// compares the value the user gave.
 ///
 /// # Examples
 /// ```
@@ -155,6 +178,7 @@ impl fmt::Display for Shown {
 pub struct Launch {
     v0: f64,
     theta0: f64,
+    theta0_deg: f64,
     k: f64,
     g: f64,
 }
@@ -182,6 +206,7 @@ impl Launch {
         Ok(Launch {
             v0,
             theta0: theta0_deg.to_radians(),
+            theta0_deg,
             k,
             g,
         })
@@ -193,6 +218,7 @@ impl Launch {
         Launch {
             v0,
             theta0: th.to_radians(),
+            theta0_deg: th,
             k,
             g,
         }
@@ -216,7 +242,7 @@ impl Launch {
     }
     /// Launch angle theta0, degrees.
     pub fn theta0_deg(&self) -> f64 {
-        self.theta0.to_degrees()
+        self.theta0_deg
     }
     /// Drag factor k, s^2/m^2.
     pub fn k(&self) -> f64 {
@@ -261,7 +287,7 @@ fn supported(v0: f64, theta0_deg: f64, k: f64, g: f64) -> Result<(), ParamError>
     }
     let ratio = v0 * k.sqrt();
     if !(1.0 / SPEED_RATIO_LIMIT..=SPEED_RATIO_LIMIT).contains(&ratio) {
-        return unsupported(Param::V0, v0, "v0 * sqrt(k) = V0/V_term in [1e-4, 1e4]");
+        return Err(ParamError::SpeedRatio { v0, k, ratio });
     }
     Ok(())
 }

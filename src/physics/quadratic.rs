@@ -194,6 +194,9 @@ impl Anchored {
         if ua == ub {
             return (0.0, 0.0);
         }
+        if ub.is_finite() && self.root_distance(0.5 * (ua + ub)) > 4.0 * (ub - ua).abs() {
+            return self.recip_gauss(ub);
+        }
         match self.form {
             Form::Roots { p, r, sd, dp, dr } => {
                 if ub.is_infinite() {
@@ -225,6 +228,49 @@ impl Anchored {
                 (i0, (log_ratio - self.q.b * i0) / (2.0 * self.q.a))
             }
         }
+    }
+
+    /// Distance from `u` to the nearest root of q, real or complex
+    /// (`-b/2a +- i sqrt(Delta)/2a` when Delta > 0).
+    fn root_distance(&self, u: f64) -> f64 {
+        match self.form {
+            Form::Roots { p, r, .. } => (u - p).abs().min((u - r).abs()),
+            Form::Atan { delta, .. } => {
+                let two_a = 2.0 * self.q.a;
+                (u + self.q.b / two_a).hypot(delta.max(0.0).sqrt() / two_a)
+            }
+        }
+    }
+
+    /// Both integrals by 8-point Gauss-Legendre, for an interval much shorter
+    /// than its distance to the roots of q. There the closed forms subtract
+    /// nearly equal terms (at V0 sqrt(k) = 0.003, theta0 = 0.5 deg the u/q
+    /// integral lost 6 digits), while 1/q and u/q are analytic in a disc
+    /// 8 half-lengths wide, where the rule's error is below 1e-18 (its error
+    /// shrinks like rho^-16 with rho the Bernstein-ellipse parameter, here > 15).
+    fn recip_gauss(&self, ub: f64) -> (f64, f64) {
+        const X: [f64; 4] = [
+            0.183_434_642_495_649_8,
+            0.525_532_409_916_329,
+            0.796_666_477_413_626_7,
+            0.960_289_856_497_536_3,
+        ];
+        const W: [f64; 4] = [
+            0.362_683_783_378_362,
+            0.313_706_645_877_887_3,
+            0.222_381_034_453_374_5,
+            0.101_228_536_290_376_3,
+        ];
+        let (mid, half) = (0.5 * (self.ua + ub), 0.5 * (ub - self.ua));
+        let (mut i0, mut i1) = (0.0, 0.0);
+        for (x, w) in X.iter().zip(W) {
+            for u in [mid - half * x, mid + half * x] {
+                let r = w / self.q.at(u);
+                i0 += r;
+                i1 += r * u;
+            }
+        }
+        (i0 * half, i1 * half)
     }
 
     /// `int_{ua}^{ub} du / sqrt(-q)` (a > 0, q < 0 between the roots).
@@ -316,6 +362,45 @@ mod tests {
             -5.0,
             0.0,
         ); // Delta < 0, q > 0
+    }
+
+    #[test]
+    fn short_intervals_use_gauss_legendre_and_keep_every_digit() {
+        // Nearly constant q over the interval: the closed forms cancel; the
+        // 8-point rule must be exact for these (degree <= 15 polynomials in
+        // disguise) to rounding. Reference: direct adaptive quadrature.
+        let q = Quadratic {
+            a: 0.0029,
+            b: 1.0,
+            c: -1.1e5,
+        };
+        let (ua, ub) = (0.0087, 0.0);
+        let an = Anchored::new(q, ua);
+        let (i0, i1) = an.recip(ub);
+        let r0 = integrate(|u| 1.0 / q.at(u), ua, ub, 0.0, 1e-15, 100).value;
+        let r1 = integrate(|u| u / q.at(u), ua, ub, 0.0, 1e-15, 100).value;
+        assert!((i0 - r0).abs() <= 1e-14 * r0.abs(), "{i0} {r0}");
+        assert!((i1 - r1).abs() <= 1e-13 * r1.abs(), "{i1} {r1}");
+        // Where both are well conditioned (roots at +-5, interval [-0.6, 0.6],
+        // just inside the switch-over), the rule agrees with the closed forms:
+        // a wrong node or weight in the table would show here.
+        let q = Quadratic {
+            a: 1.0,
+            b: 0.0,
+            c: -25.0,
+        };
+        let an = Anchored::new(q, -0.6);
+        assert!(an.root_distance(0.0) > 4.0 * 1.2);
+        let (g0, g1) = an.recip_gauss(0.6);
+        let (c0, c1) = match an.form {
+            Form::Roots { p, r, sd, dp, dr } => {
+                let (lr, lp) = ((1.2 / dr).ln_1p(), (1.2 / dp).ln_1p());
+                ((lr - lp) / sd, (r * lr - p * lp) / sd)
+            }
+            Form::Atan { .. } => unreachable!("real roots"),
+        };
+        assert!((g0 - c0).abs() <= 1e-15 * c0.abs(), "{g0} {c0}");
+        assert!((g1 - c1).abs() <= 1e-15, "{g1} {c1}"); // exactly 0 by symmetry
     }
 
     #[test]

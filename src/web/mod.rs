@@ -177,13 +177,29 @@ impl Widget {
         let solution = models
             .solution(&[])
             .map_err(|e| JsError::new(&e.to_string()))?;
-        if !self.sweep.as_ref().is_some_and(|s| s.fits(&l)) && self.canvases[3].is_some() {
-            self.sweep = Some(Sweep::new(&l));
-        }
-        self.scene = Some(Scene::new(&models, overlays));
-        self.models = Some(models);
+        let sweep = match self.sweep.take() {
+            Some(s) if s.fits(&l) => Some(s),
+            _ if self.canvases[3].is_some() => Some(Sweep::new(&l)),
+            _ => None,
+        };
+        let previous = (
+            self.scene.replace(Scene::new(&models, overlays)),
+            self.models.replace(models),
+            self.overlays,
+        );
+        self.sweep = sweep;
         self.overlays = overlays;
-        self.redraw()?;
+        if let Err(e) = self.redraw() {
+            // Keep the state atomic: the charts, csv() and probe() go on
+            // describing the last launch that was drawn.
+            (self.scene, self.models, self.overlays) = previous;
+            self.sweep = match (&self.models, &self.canvases[3]) {
+                (Some(m), Some(_)) => Some(Sweep::new(&m.launch)),
+                _ => None,
+            };
+            let _ = self.redraw();
+            return Err(e);
+        }
         to_js(&solution)
     }
 

@@ -3,8 +3,8 @@
 
 use projectile_widget::physics::Launch;
 
-/// V0 sqrt(k) over the supported 0.01..100.
-pub const SPEED_RATIOS: [f64; 9] = [0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0];
+/// V0 sqrt(k) over the supported 0.003..100 (the page's sliders reach 0.0032).
+pub const SPEED_RATIOS: [f64; 10] = [0.003, 0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0];
 /// theta0 over the supported 0.5..89.5 degrees, edges included.
 pub const ANGLES: [f64; 11] = [
     0.5, 2.0, 10.0, 20.0, 30.0, 45.0, 60.0, 75.0, 85.0, 89.0, 89.5,

@@ -1,7 +1,7 @@
 // Controls: keyboard operation, invalid input, presets, reset, overlays.
 import { after, before, test } from "node:test";
 import assert from "node:assert/strict";
-import { allReadouts, gotoReady, openPage, queryOf, readout, setup } from "./lib.mjs";
+import { allReadouts, canvasHashes, gotoReady, openPage, queryOf, readout, setup } from "./lib.mjs";
 import { useStub } from "./stub.mjs";
 
 let env;
@@ -12,11 +12,12 @@ after(async () => {
   await env?.close();
 });
 
-test("keyboard: ArrowRight on the theta0 slider changes field, readouts and URL", async () => {
+test("keyboard: ArrowRight on the theta0 slider changes field, readouts, every chart and URL", async () => {
   const s = await openPage(env);
   try {
     await gotoReady(env, s.page);
     const before = await allReadouts(s.page);
+    const pixelsBefore = await canvasHashes(s.page);
     await s.page.focus("input[type=range][name=theta0]");
     for (let i = 0; i < 4; i++) await s.page.keyboard.press("ArrowRight");
     const field = await s.page.inputValue("input[type=number][name=theta0]");
@@ -25,6 +26,11 @@ test("keyboard: ArrowRight on the theta0 slider changes field, readouts and URL"
     const after = await allReadouts(s.page);
     assert.notEqual(after["asymptote.analytic"], before["asymptote.analytic"]);
     assert.notEqual(after["apex.exact.y"], before["apex.exact.y"]);
+    const pixelsAfter = await canvasHashes(s.page);
+    assert.equal(Object.keys(pixelsAfter).length, 4);
+    for (const [chart, h] of Object.entries(pixelsAfter)) {
+      assert.notEqual(h, pixelsBefore[chart], `${chart} chart did not redraw`);
+    }
     const vt = await s.page.getAttribute("input[type=range][name=theta0]", "aria-valuetext");
     assert.ok(vt.includes(field), `aria-valuetext ${vt}`);
     s.assertClean();

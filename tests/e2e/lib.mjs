@@ -165,6 +165,20 @@ export function canvasInfo(page) {
   );
 }
 
+/** A hash of every chart canvas's pixels, keyed by chart name (to see that a chart redrew). */
+export function canvasHashes(page) {
+  return page.$$eval("canvas[data-chart]", (cvs) =>
+    Object.fromEntries(
+      cvs.map((c) => {
+        const { data } = c.getContext("2d").getImageData(0, 0, c.width, c.height);
+        let h = 2166136261;
+        for (let i = 0; i < data.length; i += 3) h = Math.imul(h ^ data[i], 16777619);
+        return [c.dataset.chart, h >>> 0];
+      }),
+    ),
+  );
+}
+
 /** Current query parameters of the page as a plain object. */
 export async function queryOf(page) {
   return Object.fromEntries(new URL(page.url()).searchParams);

@@ -16,7 +16,7 @@ const probeReadout = (page) => page.$$eval("[data-probe]", (els) => Object.fromE
 const NUM = /^-?\d+(\.\d+)?$/;
 
 function assertFilled(r) {
-  for (const key of ["t", "x", "y", "v", "analytic.t", "analytic.x", "analytic.y"]) {
+  for (const key of ["t", "x", "y", "v", "analytic.t", "analytic.x", "analytic.y", "analytic.v"]) {
     assert.match(r[key] || "", NUM, `probe ${key} = ${r[key]}`);
   }
 }
@@ -35,6 +35,8 @@ test("the probe starts at the apex and shows numeric and analytic values", async
     assertFilled(r);
     // apex: y close to the RK4 height in the results table
     assert.equal(r.y, await s.page.textContent('[data-readout="apex.numeric.y"]'));
+    // V by the closed form (2) at the same angle agrees with RK4's V to the digits shown
+    assert.equal(r["analytic.v"], r.v);
     assert.match(await slider.getAttribute("aria-valuetext"), /^0\.00 degrees: t [\d.]+ s, x [\d.]+ m, y [\d.]+ m/);
     s.assertClean();
   } finally {

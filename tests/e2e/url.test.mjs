@@ -21,7 +21,10 @@ test("?v0=55&theta0=30&k=0.000625 sets the fields and sliders", async () => {
     assert.equal(await s.page.inputValue("input[type=number][name=g]"), "9.81");
     assert.equal(await s.page.inputValue("input[type=range][name=v0]"), "55");
     assert.equal(await s.page.inputValue("input[type=range][name=theta0]"), "30");
-    assert.notEqual(await readout(s.page, "asymptote.analytic"), "293.9");
+    // `cargo run --example solve -- 55 30 0.000625 9.81`: x_as 225.5 by (11), 225.6 by RK4 and exact.
+    assert.equal(await readout(s.page, "asymptote.analytic"), "225.5");
+    assert.equal(await readout(s.page, "asymptote.numeric"), "225.6");
+    assert.equal(await readout(s.page, "asymptote.exact"), "225.6");
     assert.equal(await s.page.locator("#app-alert").isVisible(), false, "no alert for valid parameters");
     s.assertClean();
   } finally {

@@ -139,9 +139,23 @@ fn e2e_tests() -> Result<()> {
         println!("note: tests/e2e/package.json does not exist yet; skipping end-to-end tests");
         return Ok(());
     }
+    // The test files by name: from Node 21 on, `node --test DIR` treats DIR as
+    // a glob/module, not a folder to search, so listing them works on every version.
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| n.ends_with(".test.mjs"))
+        })
+        .collect();
+    files.sort();
+    if files.is_empty() {
+        return Err("tests/e2e has no *.test.mjs files".into());
+    }
     let mut cmd = Command::new("node");
     // One file at a time: each test file drives its own chromium.
-    cmd.args(["--test", "--test-concurrency=1", "tests/e2e/"]);
+    cmd.args(["--test", "--test-concurrency=1"]).args(&files);
     run_node_against_dist(cmd)
 }
 
