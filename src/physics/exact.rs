@@ -21,33 +21,35 @@ use super::drag::Drag;
 use super::params::Launch;
 use super::quadrature::integrate;
 use super::Trajectory;
+use std::cell::OnceCell;
 use std::f64::consts::FRAC_PI_2;
 
 const REL_TOL: f64 = 1e-13;
 const MAX_INTERVALS: usize = 4000;
 
 /// The exact model for one launch.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct Exact {
     drag: Drag,
     phi0: f64,
     /// V_term^2 / g = 1/(g k): the length scale.
     scale: f64,
-    /// The apex height H = y(0).
-    height: f64,
+    /// The apex height H = y(0), computed on first use.
+    height: OnceCell<f64>,
+    /// x_as, computed on first use (the readouts and the charts both ask).
+    x_as: OnceCell<f64>,
 }
 
 impl Exact {
     /// Prepares the quadratures for a launch.
     pub fn new(launch: &Launch) -> Self {
-        let mut e = Exact {
+        Exact {
             drag: Drag::new(launch),
             phi0: launch.theta0().tan().asinh(),
             scale: 1.0 / (launch.g() * launch.k()),
-            height: 0.0,
-        };
-        e.height = e.rise(0.0);
-        e
+            height: OnceCell::new(),
+            x_as: OnceCell::new(),
+        }
     }
 
     /// The speed law (2).
@@ -120,7 +122,7 @@ impl Trajectory for Exact {
             MAX_INTERVALS,
         )
         .value;
-        self.height - self.scale * descent
+        *self.height.get_or_init(|| self.rise(0.0)) - self.scale * descent
     }
 
     fn t(&self, theta: f64) -> f64 {
@@ -145,7 +147,7 @@ impl Trajectory for Exact {
     }
 
     fn asymptote(&self) -> f64 {
-        self.x(-FRAC_PI_2)
+        *self.x_as.get_or_init(|| self.x(-FRAC_PI_2))
     }
 }
 
