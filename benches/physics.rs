@@ -14,7 +14,7 @@ mod native {
     use projectile_widget::physics::analytic::Analytic;
     use projectile_widget::physics::exact::Exact;
     use projectile_widget::physics::numeric::{Numeric, Sample};
-    use projectile_widget::physics::sweep::{self, Method};
+    use projectile_widget::physics::sweep::{self, Method, Sweep, SWEEP_POINTS, SWEEP_TOLERANCE};
     use projectile_widget::physics::{Launch, Trajectory};
     use projectile_widget::solution::solve;
     use std::f64::consts::FRAC_PI_2;
@@ -99,7 +99,10 @@ mod native {
 
     fn sweeps(c: &mut Criterion) {
         let l = Launch::figure_4();
-        let grid = sweep::theta0_grid(91);
+        // The sweep the widget's fourth chart runs when V0, k or g change.
+        c.bench_function("widget_sweep", |b| b.iter(|| Sweep::widget(black_box(&l))));
+        // Its pieces, one method at a time, at the widget's grid and tolerance.
+        let grid = sweep::theta0_grid(SWEEP_POINTS);
         let mut group = c.benchmark_group("sweep_91");
         for (name, method) in [
             ("exact", Method::Exact),
@@ -109,7 +112,9 @@ mod native {
             ("formula13", Method::Formula13),
         ] {
             group.bench_function(name, |b| {
-                b.iter(|| sweep::sweep(black_box(&l), black_box(&grid), method).unwrap())
+                b.iter(|| {
+                    sweep::sweep(black_box(&l), black_box(&grid), method, SWEEP_TOLERANCE).unwrap()
+                })
             });
         }
         group.finish();

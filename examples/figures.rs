@@ -7,10 +7,11 @@
 #[cfg(not(target_arch = "wasm32"))]
 mod native {
     use plotters::prelude::*;
-    use projectile_widget::chart::scene::{Overlays, Scene, Sweep};
-    use projectile_widget::chart::{angle, approximation, sweep, trajectory, Style};
-    use projectile_widget::physics::Launch;
-    use projectile_widget::solution::Models;
+    use projectile_widget::chart::scene::{Overlays, Scene};
+    use projectile_widget::chart::text::Text;
+    use projectile_widget::chart::{ChartKind, Input, Style};
+    use projectile_widget::physics::sweep::Sweep;
+    use projectile_widget::physics::{Launch, Models};
     use std::path::{Path, PathBuf};
     use std::process::ExitCode;
 
@@ -18,14 +19,24 @@ mod native {
 
     type Drawn = Result<(), String>;
 
-    fn svg(
-        dir: &Path,
-        name: &str,
-        draw: impl FnOnce(&DrawingArea<SVGBackend, plotters::coord::Shift>) -> Drawn,
-    ) -> Drawn {
-        let path = dir.join(format!("{name}.svg"));
+    /// Where the figures go, and how they are drawn.
+    struct Out<'a> {
+        dir: &'a Path,
+        style: Style,
+        text: Text,
+    }
+
+    fn svg(out: &Out, name: &str, kind: ChartKind, scene: &Scene, sweep: Option<&Sweep>) -> Drawn {
+        let path = out.dir.join(format!("{name}.svg"));
         let root = SVGBackend::new(&path, SIZE).into_drawing_area();
-        draw(&root)?;
+        let input = Input {
+            scene,
+            sweep,
+            probe: None,
+            style: &out.style,
+            text: &out.text,
+        };
+        kind.draw(&root, &input).map_err(|e| e.to_string())?;
         println!("wrote {}", path.display());
         Ok(())
     }
@@ -37,8 +48,15 @@ mod native {
     fn run(dir: &Path) -> Drawn {
         std::fs::create_dir_all(dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-        let style = Style::default();
-        let e = |err: plotters::drawing::DrawingAreaErrorKind<_>| err.to_string();
+        let text = Text::english();
+        if !text.missing().is_empty() {
+            return Err(format!("the English catalog lacks {:?}", text.missing()));
+        }
+        let out = Out {
+            dir,
+            style: Style::default(),
+            text,
+        };
 
         // Figure 2: y(x) at theta0 = 20, 50, 80 deg, V0 = 80 m/s, baseball k.
         let m = Models::new(&launch(80.0, 50.0, 0.000625)?);
@@ -49,30 +67,30 @@ mod native {
                 compare: true,
             },
         );
-        svg(dir, "fig2-trajectories", |r| {
-            trajectory::draw(r, &scene, None, &style)
-                .map(|_| ())
-                .map_err(e)
-        })?;
+        svg(
+            &out,
+            "fig2-trajectories",
+            ChartKind::Trajectory,
+            &scene,
+            None,
+        )?;
 
         // Figure 3: f and its approximations f2, f3 at theta0 = 60 deg.
         let m = Models::new(&launch(120.0, 60.0, 0.000625)?);
         let scene = Scene::new(&m, Overlays::default());
-        svg(dir, "fig3-approximation", |r| {
-            approximation::draw(r, &scene, &style).map_err(e)
-        })?;
+        svg(
+            &out,
+            "fig3-approximation",
+            ChartKind::Approximation,
+            &scene,
+            None,
+        )?;
 
         // Figure 4: x(theta) and y(x), V0 = 120 m/s, theta0 = 45 deg, baseball k.
         let m = Models::new(&launch(120.0, 45.0, 0.000625)?);
         let scene = Scene::new(&m, Overlays::default());
-        svg(dir, "fig4-x-of-theta", |r| {
-            angle::draw(r, &scene, &style).map_err(e)
-        })?;
-        svg(dir, "fig4-trajectory", |r| {
-            trajectory::draw(r, &scene, None, &style)
-                .map(|_| ())
-                .map_err(e)
-        })?;
+        svg(&out, "fig4-x-of-theta", ChartKind::Angle, &scene, None)?;
+        svg(&out, "fig4-trajectory", ChartKind::Trajectory, &scene, None)?;
 
         // Figures 5-7: x_as(theta0). Figure 5 has three launches on one plot in
         // the paper; here each gets its own panel (its own axis, so the
@@ -87,8 +105,8 @@ mod native {
             let l = launch(v0, 45.0, k)?;
             let m = Models::new(&l);
             let scene = Scene::new(&m, Overlays::default());
-            let s = Sweep::new(&l);
-            svg(dir, name, |r| sweep::draw(r, &s, &scene, &style).map_err(e))?;
+            let s = Sweep::widget(&l);
+            svg(&out, name, ChartKind::Sweep, &scene, Some(&s))?;
         }
         Ok(())
     }

@@ -1,12 +1,34 @@
-//! `cargo run --release --example solve -- V0 THETA0_DEG K G [--at THETA_DEG,THETA_DEG,...]`
+//! `cargo run --release --example solve -- V0 THETA0_DEG K [G] [--NAME VALUE ...] [--at THETA_DEG,...]`
 //!
-//! Prints one JSON object (the schema of `projectile_widget::solution`). Bad
-//! input exits with status 2 and a message on stderr naming the parameter.
+//! Prints one JSON object (the schema of `projectile_widget::solution`). The
+//! positional numbers are the schema's parameters in order (those not
+//! required may be left out); any parameter can also be given by name, as
+//! `--g 1.62`. Bad input exits with status 2 and a message on stderr naming
+//! the parameter.
 
-use projectile_widget::solution::solve;
+use projectile_widget::physics::{Launch, Models};
+use projectile_widget::schema::{Param, Values};
+use projectile_widget::solution::Solution;
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: solve V0 THETA0_DEG K G [--at THETA_DEG,THETA_DEG,...]";
+fn usage() -> String {
+    let names: Vec<String> = Param::ALL
+        .iter()
+        .map(|p| {
+            let s = p.spec();
+            let n = s.name.to_uppercase();
+            if s.required {
+                n
+            } else {
+                format!("[{n}]")
+            }
+        })
+        .collect();
+    format!(
+        "usage: solve {} [--NAME VALUE ...] [--at THETA_DEG,THETA_DEG,...]",
+        names.join(" ")
+    )
+}
 
 fn number(name: &str, text: &str) -> Result<f64, String> {
     text.trim()
@@ -15,6 +37,8 @@ fn number(name: &str, text: &str) -> Result<f64, String> {
 }
 
 fn run(args: &[String]) -> Result<String, String> {
+    let mut values = Values::defaults();
+    let mut given = [false; Param::COUNT];
     let mut positional = Vec::new();
     let mut at = Vec::new();
     let mut it = args.iter();
@@ -25,23 +49,36 @@ fn run(args: &[String]) -> Result<String, String> {
                 at.push(number(&format!("at[{i}]"), item)?);
             }
         } else if a == "-h" || a == "--help" {
-            return Err(USAGE.to_string());
+            return Err(usage());
+        } else if let Some(name) = a.strip_prefix("--") {
+            let p =
+                Param::from_name(name).ok_or_else(|| format!("unknown option {a}\n{}", usage()))?;
+            let text = it.next().ok_or_else(|| format!("{a} needs a value"))?;
+            values[p] = number(name, text)?;
+            given[p as usize] = true;
         } else {
             positional.push(a.as_str());
         }
     }
-    let names = ["v0", "theta0", "k", "g"];
-    if positional.len() != names.len() {
+    if positional.len() > Param::COUNT {
         return Err(format!(
-            "expected 4 numbers (V0 THETA0_DEG K G), got {}\n{USAGE}",
-            positional.len()
+            "too many numbers: {}\n{}",
+            positional.len(),
+            usage()
         ));
     }
-    let mut v = [0.0; 4];
-    for (slot, (name, text)) in v.iter_mut().zip(names.iter().zip(&positional)) {
-        *slot = number(name, text)?;
+    for (p, text) in Param::ALL.iter().zip(&positional) {
+        values[*p] = number(p.name(), text)?;
+        given[*p as usize] = true;
     }
-    let solution = solve(v[0], v[1], v[2], v[3], &at).map_err(|e| e.to_string())?;
+    if let Some(p) = Param::ALL
+        .iter()
+        .find(|p| p.spec().required && !given[**p as usize])
+    {
+        return Err(format!("{} is required\n{}", p.name(), usage()));
+    }
+    let launch = Launch::from_values(values).map_err(|e| e.to_string())?;
+    let solution = Solution::of(&Models::new(&launch), &at).map_err(|e| e.to_string())?;
     serde_json::to_string(&solution).map_err(|e| format!("cannot serialise: {e}"))
 }
 

@@ -1,6 +1,6 @@
 //! Data export for lab reports: the trajectory as CSV.
 
-use crate::solution::Models;
+use crate::physics::Models;
 use std::fmt::Write;
 
 /// The CSV header: RK4 columns, then the analytic model at the same theta.
@@ -12,7 +12,7 @@ pub const CSV_HEADER: &str =
 ///
 /// # Examples
 /// ```
-/// use projectile_widget::{export::trajectory_csv, physics::Launch, solution::Models};
+/// use projectile_widget::{export::trajectory_csv, physics::{Launch, Models}};
 /// let csv = trajectory_csv(&Models::new(&Launch::figure_4()));
 /// assert!(csv.lines().count() > 200);
 /// assert!(csv.starts_with("t_s,x_m"));

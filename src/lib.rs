@@ -3,15 +3,22 @@
 //! midair", drawn on HTML canvases.
 //!
 //! Layers, from the bottom (each uses only those above it in this list):
+//! - [`schema`]: every launch parameter defined once (name, unit, default, ranges);
 //! - [`physics`]: pure math (analytic formulas, RK4, exact quadrature), no browser;
 //! - [`solution`]: the serde schema shared by `examples/solve` and the JS `solve()`;
-//! - [`export`]: CSV for lab reports;
-//! - [`chart`]: the four charts, generic over any plotters backend;
+//! - [`probe`], [`export`]: readings of one launch (probe, table rows, CSV);
+//! - [`chart`]: the charts, generic over any plotters backend; they only draw;
+//! - [`codegen`] (native only): writes the schema for the page, `www/js/schema.js`;
 //! - `web` (wasm32 only): the thin wasm-bindgen boundary.
+#![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
 
 pub mod chart;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod codegen;
 pub mod export;
 pub mod physics;
+pub mod probe;
+pub mod schema;
 pub mod solution;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

@@ -12,26 +12,12 @@
 //!
 //! Units: metres, seconds, degrees.
 
-use crate::physics::analytic::{Analytic, Coefficients};
-use crate::physics::exact::Exact;
+use crate::physics::analytic::Coefficients;
 use crate::physics::literature::{formula_12, formula_13};
-use crate::physics::numeric::Numeric;
-use crate::physics::{Impact, Launch, ParamError, Point, Trajectory};
+use crate::physics::{Impact, Launch, Models, ParamError, Point, Reason, Trajectory};
+use crate::schema::{Interval, Values};
 use serde::Serialize;
 use std::fmt;
-
-/// The launch, in API units (theta0 in degrees).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Params {
-    /// m/s
-    pub v0: f64,
-    /// degrees
-    pub theta0: f64,
-    /// s^2/m^2
-    pub k: f64,
-    /// m/s^2
-    pub g: f64,
-}
 
 /// x_as by every method, m.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -73,8 +59,8 @@ pub struct AtTheta {
 /// The whole result.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Solution {
-    /// The launch.
-    pub params: Params,
+    /// The launch, every parameter of the schema (theta0 in degrees).
+    pub params: Values,
     /// x_as.
     pub asymptote: Asymptotes,
     /// H, x_a, t_a.
@@ -101,7 +87,15 @@ pub enum SolveError {
         /// theta0, degrees.
         theta0: f64,
     },
+    /// More angles than [`MAX_AT`] were asked for.
+    TooMany {
+        /// How many were given.
+        given: usize,
+    },
 }
+
+/// The most angles one `solve()` evaluates.
+pub const MAX_AT: usize = 1000;
 
 impl fmt::Display for SolveError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -115,11 +109,87 @@ impl fmt::Display for SolveError {
                 f,
                 "at[{index}] must be in (-90, {theta0}] degrees (theta0), got {value}"
             ),
+            SolveError::TooMany { given } => {
+                write!(f, "at must hold at most {MAX_AT} angles, got {given}")
+            }
         }
     }
 }
 
 impl std::error::Error for SolveError {}
+
+/// An error as data: the fields of the JS `Error` the boundary throws
+/// (`param`, `reason`, `value`, `min`, `max`, `minOpen`, `maxOpen`, besides
+/// its `message`), so that no caller reads the message to decide anything.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fault {
+    /// The parameter at fault (`v0`, `at`, `params`, an unknown name, ...).
+    pub param: String,
+    /// Why.
+    pub reason: Reason,
+    /// The value refused, if it was a number (for `too-many`: how many).
+    pub value: Option<f64>,
+    /// Where it had to be.
+    pub allowed: Option<Interval>,
+    /// The English message.
+    pub message: String,
+}
+
+impl Fault {
+    /// A fault with no number attached.
+    pub fn new(param: &str, reason: Reason, message: String) -> Self {
+        Fault {
+            param: param.to_string(),
+            reason,
+            value: None,
+            allowed: None,
+            message,
+        }
+    }
+}
+
+impl From<&ParamError> for Fault {
+    fn from(e: &ParamError) -> Self {
+        Fault {
+            param: e.param().name().to_string(),
+            reason: e.reason(),
+            value: Some(e.value()),
+            allowed: Some(e.allowed()),
+            message: e.to_string(),
+        }
+    }
+}
+
+impl From<&SolveError> for Fault {
+    fn from(e: &SolveError) -> Self {
+        match *e {
+            SolveError::Param(ref p) => p.into(),
+            SolveError::At { value, theta0, .. } => Fault {
+                param: "at".into(),
+                reason: if value.is_finite() {
+                    Reason::OutOfRange
+                } else {
+                    Reason::NotFinite
+                },
+                value: Some(value),
+                allowed: Some(Interval {
+                    min: -90.0,
+                    max: theta0,
+                    min_open: true,
+                    max_open: false,
+                }),
+                message: e.to_string(),
+            },
+            SolveError::TooMany { given } => Fault {
+                param: "at".into(),
+                reason: Reason::TooMany,
+                value: Some(given as f64),
+                allowed: Some(Interval::closed(0.0, MAX_AT as f64)),
+                message: e.to_string(),
+            },
+        }
+    }
+}
 
 impl From<ParamError> for SolveError {
     fn from(e: ParamError) -> Self {
@@ -127,37 +197,16 @@ impl From<ParamError> for SolveError {
     }
 }
 
-/// The three models of one launch, computed once and shared by the readouts
-/// and the charts.
-#[derive(Debug, Clone)]
-pub struct Models {
-    /// The launch.
-    pub launch: Launch,
-    /// (6)-(11).
-    pub analytic: Analytic,
-    /// RK4.
-    pub numeric: Numeric,
-    /// (3).
-    pub exact: Exact,
-}
-
-impl Models {
-    /// Solves a launch by all three models.
-    pub fn new(launch: &Launch) -> Self {
-        Models {
-            launch: *launch,
-            analytic: Analytic::new(launch),
-            numeric: Numeric::solve(launch),
-            exact: Exact::new(launch),
-        }
-    }
-
+impl Solution {
     /// The serializable summary, with x, y, t at the angles `at` (degrees).
     ///
     /// # Errors
     /// [`SolveError::At`] if an angle is not in (-90, theta0].
-    pub fn solution(&self, at: &[f64]) -> Result<Solution, SolveError> {
-        let th0 = self.launch.theta0_deg();
+    pub fn of(models: &Models, at: &[f64]) -> Result<Solution, SolveError> {
+        if at.len() > MAX_AT {
+            return Err(SolveError::TooMany { given: at.len() });
+        }
+        let th0 = models.launch.theta0_deg();
         let point = |m: &dyn Trajectory, th: f64| Point {
             x: m.x(th),
             y: m.y(th),
@@ -171,8 +220,8 @@ impl Models {
                     let th = value.to_radians();
                     Ok(AtTheta {
                         theta: value,
-                        analytic: point(&self.analytic, th),
-                        exact: point(&self.exact, th),
+                        analytic: point(&models.analytic, th),
+                        exact: point(&models.exact, th),
                     })
                 } else {
                     Err(SolveError::At {
@@ -184,31 +233,26 @@ impl Models {
             })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Solution {
-            params: Params {
-                v0: self.launch.v0(),
-                theta0: th0,
-                k: self.launch.k(),
-                g: self.launch.g(),
-            },
+            params: *models.launch.values(),
             asymptote: Asymptotes {
-                analytic: self.analytic.asymptote(),
-                numeric: self.numeric.asymptote,
-                exact: self.exact.asymptote(),
-                formula12: formula_12(&self.launch),
-                formula13: formula_13(&self.launch).x_as,
+                analytic: models.analytic.asymptote(),
+                numeric: models.numeric.asymptote,
+                exact: models.exact.asymptote(),
+                formula12: formula_12(&models.launch),
+                formula13: formula_13(&models.launch).x_as,
             },
             apex: ByModel {
-                analytic: self.analytic.apex(),
-                numeric: self.numeric.apex,
-                exact: self.exact.apex(),
+                analytic: models.analytic.apex(),
+                numeric: models.numeric.apex,
+                exact: models.exact.apex(),
             },
             impact: ByModel {
-                analytic: self.analytic.impact(),
-                numeric: self.numeric.impact,
-                exact: self.exact.impact(),
+                analytic: models.analytic.impact(),
+                numeric: models.numeric.impact,
+                exact: models.exact.impact(),
             },
             at,
-            working: self.analytic.coefficients(),
+            working: models.analytic.coefficients(),
         })
     }
 }
@@ -227,5 +271,5 @@ impl Models {
 /// ```
 pub fn solve(v0: f64, theta0: f64, k: f64, g: f64, at: &[f64]) -> Result<Solution, SolveError> {
     let launch = Launch::new(v0, theta0, k, g)?;
-    Models::new(&launch).solution(at)
+    Solution::of(&Models::new(&launch), at)
 }

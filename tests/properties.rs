@@ -397,7 +397,7 @@ fn theta0_is_echoed_exactly_and_at_theta0_is_accepted() {
         let th = i as f64 * 0.05;
         let s =
             solve(55.0, th, 0.000625, 9.81, &[th]).unwrap_or_else(|e| panic!("theta0 = {th}: {e}"));
-        assert_eq!(s.params.theta0, th);
+        assert_eq!(s.params[projectile_widget::schema::Param::Theta0], th);
         assert_eq!(s.at[0].theta, th);
     }
 }

@@ -128,10 +128,22 @@ fn solve_at_angles() {
     assert_eq!(num(&list.get(1), "exact.y"), num(&s, "apex.exact.y"));
 }
 
-fn message(e: wasm_bindgen::JsError) -> String {
-    let v: JsValue = e.into();
-    let err: Error = v.dyn_into().expect("a JS Error");
+fn message(e: JsValue) -> String {
+    let err: Error = e.dyn_into().expect("a JS Error");
     String::from(err.message())
+}
+
+/// The page's English catalog (`www/i18n/en.js`), as the page hands it to the Widget.
+fn english() -> JsValue {
+    let src = include_str!("../www/i18n/en.js");
+    let start = src.find("export default").expect("a default export");
+    let body =
+        &src[start + src[start..].find('{').expect("an object")..=src.rfind('}').expect("}")];
+    js_sys::JSON::parse(body).expect("the catalog's object is JSON")
+}
+
+fn widget(canvases: JsValue) -> Widget {
+    Widget::new(canvases, english()).expect("a widget")
 }
 
 #[wasm_bindgen_test]
@@ -173,6 +185,48 @@ fn invalid_input_throws_an_error_naming_the_parameter() {
 }
 
 #[wasm_bindgen_test]
+fn errors_carry_param_reason_value_and_range() {
+    let e = solve(launch(120.0, 95.0)).expect_err("out of range");
+    assert_eq!(get(&e, "param").as_string().as_deref(), Some("theta0"));
+    assert_eq!(
+        get(&e, "reason").as_string().as_deref(),
+        Some("out-of-range")
+    );
+    assert_eq!(
+        (num(&e, "value"), num(&e, "min"), num(&e, "max")),
+        (95.0, 0.0, 90.0)
+    );
+    assert_eq!(get(&e, "minOpen").as_bool(), Some(true));
+
+    let e = solve(launch(120.0, 1e-7)).expect_err("unsupported");
+    assert_eq!(
+        get(&e, "reason").as_string().as_deref(),
+        Some("unsupported")
+    );
+    assert_eq!(num(&e, "min"), 1e-6);
+
+    let e = solve(obj(&[("v0", 120.0.into()), ("theta0", 45.0.into())])).expect_err("k missing");
+    assert_eq!(get(&e, "param").as_string().as_deref(), Some("k"));
+    assert_eq!(get(&e, "reason").as_string().as_deref(), Some("required"));
+
+    let mut p = launch(120.0, 45.0);
+    Reflect::set(&p, &"bogus".into(), &1.into()).expect("set");
+    let e = solve(p).expect_err("unknown field");
+    assert_eq!(get(&e, "param").as_string().as_deref(), Some("bogus"));
+    assert_eq!(get(&e, "reason").as_string().as_deref(), Some("unknown"));
+
+    p = launch(120.0, 45.0);
+    let many = Array::new();
+    for _ in 0..1001 {
+        many.push(&0.0.into());
+    }
+    Reflect::set(&p, &"at".into(), &many).expect("set at");
+    let e = solve(p).expect_err("too many angles");
+    assert_eq!(get(&e, "reason").as_string().as_deref(), Some("too-many"));
+    assert_eq!((num(&e, "value"), num(&e, "max")), (1001.0, 1000.0));
+}
+
+#[wasm_bindgen_test]
 fn every_chart_draws_and_changes_with_a_parameter() {
     let canvases: Vec<HtmlCanvasElement> = CHARTS.iter().map(|_| canvas(480, 360)).collect();
     let spec = obj(&CHARTS
@@ -180,7 +234,7 @@ fn every_chart_draws_and_changes_with_a_parameter() {
         .zip(&canvases)
         .map(|(n, c)| (*n, JsValue::from(c.clone())))
         .collect::<Vec<_>>());
-    let mut w = Widget::new(spec).expect("a widget");
+    let mut w = widget(spec);
     w.set(launch(120.0, 45.0)).expect("draws");
     let before: Vec<Vec<u8>> = canvases.iter().map(pixels).collect();
     for (name, p) in CHARTS.iter().zip(&before) {
@@ -208,7 +262,7 @@ fn every_chart_draws_and_changes_with_a_parameter() {
 #[wasm_bindgen_test]
 fn probe_reports_and_marks_a_point() {
     let c = canvas(600, 450);
-    let mut w = Widget::new(obj(&[("trajectory", c.clone().into())])).expect("a widget");
+    let mut w = widget(obj(&[("trajectory", c.clone().into())]));
     w.set(launch(120.0, 45.0)).expect("draws");
     let plain = pixels(&c);
     let p = w.probe(Some(0.0)).expect("probe");
@@ -228,12 +282,43 @@ fn probe_reports_and_marks_a_point() {
 #[wasm_bindgen_test]
 fn pixel_ratio_scales_the_drawing() {
     let (a, b) = (canvas(400, 300), canvas(800, 600));
-    let mut w1 = Widget::new(obj(&[("angle", a.clone().into())])).expect("a widget");
-    let mut w2 = Widget::new(obj(&[("angle", b.clone().into())])).expect("a widget");
+    let mut w1 = widget(obj(&[("angle", a.clone().into())]));
+    let mut w2 = widget(obj(&[("angle", b.clone().into())]));
     w2.set_pixel_ratio(2.0);
     w1.set(launch(120.0, 45.0)).expect("draws");
     w2.set(launch(120.0, 45.0)).expect("draws");
     // Twice the pixels in each direction: about four times the ink.
     let ratio = inked(&pixels(&b)) as f64 / inked(&pixels(&a)) as f64;
     assert!((2.5..6.0).contains(&ratio), "ink ratio {ratio}");
+}
+
+/// A `set()` that fails while drawing (after the first chart is already
+/// redrawn with the new launch) leaves the last drawing and state in place:
+/// the same pixels on every canvas, the same CSV, name and probe.
+#[cfg(feature = "test-hooks")]
+#[wasm_bindgen_test]
+fn a_failed_draw_rolls_back_to_the_last_drawing() {
+    let canvases: Vec<HtmlCanvasElement> = CHARTS.iter().map(|_| canvas(480, 360)).collect();
+    let spec = obj(&CHARTS
+        .iter()
+        .zip(&canvases)
+        .map(|(n, c)| (*n, JsValue::from(c.clone())))
+        .collect::<Vec<_>>());
+    let mut w = widget(spec);
+    w.set(launch(120.0, 45.0)).expect("draws");
+    let probe_before = num(&w.probe(Some(0.0)).expect("probe"), "y");
+    let before: Vec<Vec<u8>> = canvases.iter().map(pixels).collect();
+    let (csv, name) = (w.csv(), w.csv_name());
+
+    w.fail_next_draw();
+    let e = w.set(launch(80.0, 30.0)).expect_err("the injected failure");
+    assert_eq!(message(e), "injected draw failure");
+    for ((n, c), b) in CHARTS.iter().zip(&canvases).zip(&before) {
+        assert!(&pixels(c) == b, "{n} does not show the last good drawing");
+    }
+    assert_eq!((w.csv(), w.csv_name()), (csv, name));
+    assert_eq!(num(&w.probe(Some(0.0)).expect("probe"), "y"), probe_before);
+    // And the next good set() draws normally.
+    w.set(launch(80.0, 30.0)).expect("draws");
+    assert!(pixels(&canvases[0]) != before[0]);
 }

@@ -1,17 +1,15 @@
 //! x(theta) over (-90 deg, theta0]: RK4 line against the analytic (10) dots,
 //! with the asymptote (the paper's Figure 4, left).
 
-use super::scene::Scene;
-use super::{axes, legend, padded, DrawResult, Style, Swatch};
+use super::{axes, legend, padded, DrawResult, Input, Swatch};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// Draws the angle chart.
-pub fn draw<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    scene: &Scene,
-    style: &Style,
-) -> DrawResult<DB> {
+pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, input: &Input) -> DrawResult<DB> {
+    let Input {
+        scene, style, text, ..
+    } = *input;
     root.fill(&style.background())?;
     let narrow = style.narrow(root);
     let (x11, x_rk4, _) = scene.asymptote;
@@ -20,9 +18,12 @@ pub fn draw<DB: DrawingBackend>(
     let yr = padded(0.0, x11.max(x_rk4), 0.05);
     let (num, ana, fg) = (style.numeric(), style.analytic(), style.foreground());
     let entries = [
-        ("RK4".to_string(), Swatch::Line(num, 2.5)),
-        ("analytic (10)".to_string(), Swatch::Dots(ana)),
-        (format!("x_as = {x_rk4:.1} m"), Swatch::Dashed(fg, 1.5)),
+        (text.get("chart.rk4").to_string(), Swatch::Line(num, 2.5)),
+        (text.get("chart.analytic10").to_string(), Swatch::Dots(ana)),
+        (
+            text.fill("chart.angle.asymptote", &[("x", &text.num(x_rk4, 1))]),
+            Swatch::Dashed(fg, 1.5),
+        ),
     ];
     let area = legend(root, style, &entries)?;
     let mut chart = axes(
@@ -30,7 +31,7 @@ pub fn draw<DB: DrawingBackend>(
         style,
         narrow,
         (xr.clone(), yr.clone()),
-        ("θ, deg", "x, m"),
+        (text.get("chart.axis.theta"), text.get("chart.axis.x")),
     )?;
     chart.draw_series(DashedLineSeries::new(
         [(xr.start, x_rk4), (xr.end, x_rk4)],

@@ -1,17 +1,15 @@
 //! f(theta) and its approximations: f2 (4) on [theta1, theta0], f3 on
 //! (-90 deg, theta1], with theta1 marked (the paper's Figure 3).
 
-use super::scene::Scene;
-use super::{axes, legend, padded, DrawResult, Style, Swatch};
+use super::{axes, legend, padded, DrawResult, Input, Swatch};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// Draws the approximation chart.
-pub fn draw<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    scene: &Scene,
-    style: &Style,
-) -> DrawResult<DB> {
+pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, input: &Input) -> DrawResult<DB> {
+    let Input {
+        scene, style, text, ..
+    } = *input;
     root.fill(&style.background())?;
     let narrow = style.narrow(root);
     let th0 = scene.launch.theta0_deg();
@@ -28,12 +26,27 @@ pub fn draw<DB: DrawingBackend>(
     let (fg, muted) = (style.foreground(), style.muted());
     let (c2, c3) = (style.analytic(), style.numeric());
     let entries = [
-        ("f(θ), exact (2)".to_string(), Swatch::Line(fg, 2.0)),
-        ("f2 (4) on [θ1, θ0]".to_string(), Swatch::Dashed(c2, 2.5)),
-        ("f3 (9) below θ1".to_string(), Swatch::Dotted(c3, 3.0)),
+        (
+            text.get("chart.approximation.f").to_string(),
+            Swatch::Line(fg, 2.0),
+        ),
+        (
+            text.get("chart.approximation.f2").to_string(),
+            Swatch::Dashed(c2, 2.5),
+        ),
+        (
+            text.get("chart.approximation.f3").to_string(),
+            Swatch::Dotted(c3, 3.0),
+        ),
     ];
     let area = legend(root, style, &entries)?;
-    let mut chart = axes(&area, style, narrow, (xr, yr.clone()), ("θ, deg", "f(θ)"))?;
+    let mut chart = axes(
+        &area,
+        style,
+        narrow,
+        (xr, yr.clone()),
+        (text.get("chart.axis.theta"), text.get("chart.axis.f")),
+    )?;
     chart.draw_series(DashedLineSeries::new(
         [(scene.theta1, yr.start), (scene.theta1, yr.end)],
         style.px(4.0),
@@ -41,7 +54,10 @@ pub fn draw<DB: DrawingBackend>(
         style.line(muted, 1.0),
     ))?;
     chart.draw_series(std::iter::once(Text::new(
-        format!(" θ1 = {:.1}°", scene.theta1),
+        text.fill(
+            "chart.approximation.theta1",
+            &[("theta", &text.num(scene.theta1, 1))],
+        ),
         (scene.theta1, yr.start + 0.5 * (yr.end - yr.start)),
         style.font(12.0),
     )))?;

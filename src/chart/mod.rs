@@ -1,5 +1,7 @@
-//! The drawing layer: four charts on any plotters [`DrawingBackend`] (the HTML
-//! canvas in the browser, SVG for `cargo xtask figures`), one file per chart.
+//! The drawing layer: the charts on any plotters [`DrawingBackend`] (the HTML
+//! canvas in the browser, SVG for `cargo xtask figures`), one file per chart,
+//! listed once in [`ChartKind`]. It only draws: the series come from
+//! [`scene`], the physics from [`crate::physics`], the words from [`text`].
 //!
 //! Colours are the Okabe-Ito palette, and every series also differs in line
 //! style (solid, dots, dashes), so no pair relies on red against green.
@@ -10,8 +12,11 @@ pub mod angle;
 pub mod approximation;
 pub mod scene;
 pub mod sweep;
+pub mod text;
 pub mod trajectory;
 
+use crate::physics::sweep::Sweep;
+use crate::probe::Probe;
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -19,6 +24,93 @@ use std::ops::Range;
 
 /// The error of a drawing call.
 pub type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+
+/// What a chart returns: where its plotting area is, if it maps pointers back.
+pub type Drawn<DB> = Result<Option<Frame>, DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+
+pub use trajectory::Frame;
+
+/// One of the charts. Adding a chart: a file with its `draw`, a variant here
+/// (in [`ChartKind::ALL`], [`ChartKind::name`] and [`ChartKind::draw`]), and
+/// its words in the catalog.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ChartKind {
+    /// y(x) (Figs. 2 and 4, right).
+    Trajectory,
+    /// x(theta) (Fig. 4, left).
+    Angle,
+    /// f(theta) and f2, f3 (Fig. 3).
+    Approximation,
+    /// x_as(theta0) (Figs. 5-7).
+    Sweep,
+}
+
+impl ChartKind {
+    /// How many charts there are.
+    pub const COUNT: usize = 4;
+    /// Every chart, in page order.
+    pub const ALL: [ChartKind; ChartKind::COUNT] = [
+        ChartKind::Trajectory,
+        ChartKind::Angle,
+        ChartKind::Approximation,
+        ChartKind::Sweep,
+    ];
+
+    /// The name in `canvas[data-chart]`, the URL's `charts` and the catalog.
+    pub fn name(self) -> &'static str {
+        match self {
+            ChartKind::Trajectory => "trajectory",
+            ChartKind::Angle => "angle",
+            ChartKind::Approximation => "approximation",
+            ChartKind::Sweep => "sweep",
+        }
+    }
+
+    /// The chart with this name.
+    pub fn from_name(name: &str) -> Option<ChartKind> {
+        ChartKind::ALL.into_iter().find(|c| c.name() == name)
+    }
+
+    /// Whether the chart needs the x_as(theta0) sweep.
+    pub fn needs_sweep(self) -> bool {
+        self == ChartKind::Sweep
+    }
+
+    /// Draws this chart on `root`.
+    ///
+    /// # Errors
+    /// The backend's error.
+    pub fn draw<DB: DrawingBackend>(
+        self,
+        root: &DrawingArea<DB, Shift>,
+        input: &Input,
+    ) -> Drawn<DB> {
+        match self {
+            ChartKind::Trajectory => trajectory::draw(root, input).map(Some),
+            ChartKind::Angle => angle::draw(root, input).map(|()| None),
+            ChartKind::Approximation => approximation::draw(root, input).map(|()| None),
+            ChartKind::Sweep => match input.sweep {
+                Some(s) => sweep::draw(root, s, input).map(|()| None),
+                None => Ok(None),
+            },
+        }
+    }
+}
+
+/// Everything a chart draws from.
+#[derive(Debug, Clone, Copy)]
+pub struct Input<'a> {
+    /// The series of the launch.
+    pub scene: &'a scene::Scene,
+    /// The x_as(theta0) sweep, if computed.
+    pub sweep: Option<&'a Sweep>,
+    /// The probed point, marked on the trajectory.
+    pub probe: Option<&'a Probe>,
+    /// Colours and sizes.
+    pub style: &'a Style,
+    /// The words.
+    pub text: &'a text::Text,
+}
 
 /// Okabe-Ito: black.
 pub const BLACK_OI: RGBColor = RGBColor(0, 0, 0);

@@ -1,26 +1,20 @@
-//! Everything the four charts draw, computed once per launch from the models.
-//! Pure data (no drawing), so it is tested natively.
+//! The series the charts draw, prepared once per launch from the solved
+//! models: which samples become vertices and dots, and over which window.
+//! Pure data (no drawing, no physics of its own), so it is tested natively.
 
 use crate::physics::analytic::Analytic;
 use crate::physics::drag::f;
-use crate::physics::exact::Exact;
-use crate::physics::literature::{formula_12, formula_13};
 use crate::physics::numeric::{Numeric, Sample};
-use crate::physics::sweep::theta0_grid;
-use crate::physics::{Launch, Point, Trajectory};
-use crate::solution::Models;
+use crate::physics::roots::bisect;
+use crate::physics::{vacuum, Launch, Models, Point, Trajectory};
 use std::f64::consts::FRAC_PI_2;
 
 /// How many analytic dots a curve gets.
 pub const DOTS: usize = 60;
 /// Vertices of a drawn RK4 curve.
 pub const LINE_POINTS: usize = 400;
-/// Relative tolerance of the sweep's quadratures (a pixel is ~1e-3 of the axis).
-pub const SWEEP_TOLERANCE: f64 = 1e-8;
 /// Angles of the "compare" overlay: the paper's Figure 2.
 pub const COMPARE_ANGLES: [f64; 3] = [20.0, 50.0, 80.0];
-/// Launch angles of the x_as(theta0) sweep.
-pub const SWEEP_POINTS: usize = 91;
 
 /// One launch's curves for the trajectory chart.
 #[derive(Debug, Clone, PartialEq)]
@@ -93,51 +87,6 @@ fn span(values: impl Iterator<Item = f64>) -> (f64, f64) {
     })
 }
 
-/// x_as(theta0) by each method, for the sweep chart.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Sweep {
-    /// (V0, k, g) the sweep was computed for.
-    pub key: (f64, f64, f64),
-    /// (theta0 deg, x_as) by quadrature.
-    pub exact: Vec<(f64, f64)>,
-    /// By (11).
-    pub analytic: Vec<(f64, f64)>,
-    /// By (12).
-    pub formula12: Vec<(f64, f64)>,
-    /// By (13).
-    pub formula13: Vec<(f64, f64)>,
-}
-
-impl Sweep {
-    /// Computes the sweep for the launch's V0, k and g. RK4 is left out: the
-    /// quadrature is the reference, and (11)-(13) are what the chart compares.
-    pub fn new(launch: &Launch) -> Self {
-        let mut s = Sweep {
-            key: (launch.v0(), launch.k(), launch.g()),
-            exact: Vec::new(),
-            analytic: Vec::new(),
-            formula12: Vec::new(),
-            formula13: Vec::new(),
-        };
-        for th in theta0_grid(SWEEP_POINTS) {
-            let Ok(l) = launch.with_theta0(th) else {
-                continue;
-            };
-            s.exact
-                .push((th, Exact::new(&l).asymptote_to(SWEEP_TOLERANCE)));
-            s.analytic.push((th, Analytic::new(&l).asymptote_11()));
-            s.formula12.push((th, formula_12(&l)));
-            s.formula13.push((th, formula_13(&l).x_as));
-        }
-        s
-    }
-
-    /// Whether this sweep belongs to the launch (theta0 does not matter).
-    pub fn fits(&self, launch: &Launch) -> bool {
-        self.key == (launch.v0(), launch.k(), launch.g())
-    }
-}
-
 /// All chart data for one launch.
 #[derive(Debug, Clone)]
 pub struct Scene {
@@ -196,18 +145,10 @@ impl Scene {
             Vec::new()
         };
         let vacuum = if overlays.vacuum {
-            let (v0, th, g) = (l.v0(), l.theta0(), l.g());
             // Over the drag trajectory's own x range (to 1.06 x_as, the chart's
             // right edge): in vacuum the ball would fly far past it.
-            let range = v0 * v0 * (2.0 * th).sin() / g;
-            let x_end = (1.06 * n.asymptote.max(a.asymptote_11())).min(1.3 * range);
-            let (c, t) = (th.cos(), th.tan());
-            (0..=100)
-                .map(|i| {
-                    let x = x_end * i as f64 / 100.0;
-                    (x, x * t - g * x * x / (2.0 * v0 * v0 * c * c))
-                })
-                .collect()
+            let x_end = (1.06 * n.asymptote.max(a.asymptote_11())).min(1.3 * vacuum::range(&l));
+            vacuum::parabola(&l, x_end, 100)
         } else {
             Vec::new()
         };
@@ -224,18 +165,12 @@ impl Scene {
         let theta1 = a.theta1().to_degrees();
         // Show f3's interval down to where f reaches 4 f(theta1): below that
         // f plunges to -infinity and would squash the rest of the chart.
+        // (f increases with theta, so f < target is the side below the floor.)
         let f_floor = {
             let target = 4.0 * f(a.theta1());
-            let (mut lo, mut hi) = (-89.5f64.to_radians(), a.theta1());
-            for _ in 0..60 {
-                let mid = 0.5 * (lo + hi);
-                if f(mid) < target {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            hi.to_degrees().min(theta1 - 0.5)
+            bisect(|th| f(th) < target, -89.5f64.to_radians(), a.theta1(), 60)
+                .to_degrees()
+                .min(theta1 - 0.5)
         };
         // m + 1 angles (degrees) from hi down to lo, and a function of theta on them.
         let curve = |lo: f64, hi: f64, m: usize, g: &dyn Fn(f64) -> f64| -> Vec<(f64, f64)> {
@@ -268,152 +203,9 @@ impl Scene {
     }
 }
 
-/// A probed point: the RK4 state at a slope angle, and the analytic (10) x, y, t there.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct Probe {
-    /// Time, s.
-    pub t: f64,
-    /// x, m.
-    pub x: f64,
-    /// y, m.
-    pub y: f64,
-    /// Speed, m/s.
-    pub v: f64,
-    /// Slope angle, degrees.
-    pub theta: f64,
-    /// The analytic model at the same theta.
-    pub analytic: ProbeAnalytic,
-}
-
-/// The analytic side of a probe: x, y, t by (10), and V by the closed form (2),
-/// which the analytic model takes as exact (only f(theta) is approximated).
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct ProbeAnalytic {
-    /// m
-    pub x: f64,
-    /// m
-    pub y: f64,
-    /// s
-    pub t: f64,
-    /// m/s
-    pub v: f64,
-}
-
-/// The RK4 state at slope angle `theta_deg`, linearly interpolated between the
-/// two steps around it (theta decreases monotonically along the flight), and
-/// clamped to the integrated flight.
-pub fn probe(models: &Models, theta_deg: f64) -> Option<Probe> {
-    let s = &models.numeric.samples;
-    let (first, last) = (s.first()?, s.last()?);
-    let th = theta_deg.to_radians().clamp(last.theta, first.theta);
-    let i = s.partition_point(|p| p.theta > th).clamp(1, s.len() - 1);
-    let (a, b) = (&s[i - 1], &s[i]);
-    let w = if a.theta == b.theta {
-        0.0
-    } else {
-        (a.theta - th) / (a.theta - b.theta)
-    };
-    let lerp = |p: f64, q: f64| p + w * (q - p);
-    let an = models.analytic.state(th);
-    Some(Probe {
-        t: lerp(a.t, b.t),
-        x: lerp(a.x, b.x),
-        y: lerp(a.y, b.y),
-        v: lerp(a.v, b.v),
-        // The angle as given unless it was clamped (no radian round trip).
-        theta: if th == theta_deg.to_radians() {
-            theta_deg
-        } else {
-            th.to_degrees()
-        },
-        analytic: ProbeAnalytic {
-            x: an[0],
-            y: an[1],
-            t: an[2],
-            v: models.exact.speed(th),
-        },
-    })
-}
-
-/// One row of the data-table view.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct Row {
-    /// s
-    pub t: f64,
-    /// m
-    pub x: f64,
-    /// m
-    pub y: f64,
-    /// m/s
-    pub v: f64,
-    /// degrees
-    pub theta: f64,
-    /// m, by (10)
-    pub analytic_x: f64,
-    /// m, by (10)
-    pub analytic_y: f64,
-    /// s, by (10)
-    pub analytic_t: f64,
-}
-
-/// `n` rows for a lab-report table: the RK4 steps nearest to `n` times evenly
-/// spaced from the launch to the impact (actual integration steps, not
-/// interpolations), with the analytic x, y, t at the same theta.
-pub fn rows(models: &Models, n: usize) -> Vec<Row> {
-    let s = &models.numeric.samples;
-    let n = n.clamp(2, 1000);
-    let end = models.numeric.impact.t;
-    let mut out: Vec<Row> = Vec::with_capacity(n);
-    let mut i = 0;
-    for j in 0..n {
-        let target = end * j as f64 / (n - 1) as f64;
-        while i + 1 < s.len() && (s[i + 1].t - target).abs() <= (s[i].t - target).abs() {
-            i += 1;
-        }
-        let p = &s[i];
-        if out.last().is_some_and(|r| r.t == p.t) {
-            continue;
-        }
-        let a = models.analytic.state(p.theta);
-        out.push(Row {
-            t: p.t,
-            x: p.x,
-            y: p.y,
-            v: p.v,
-            theta: p.theta.to_degrees(),
-            analytic_x: a[0],
-            analytic_y: a[1],
-            analytic_t: a[2],
-        });
-    }
-    out
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn probe_interpolates_and_clamps() {
-        let m = Models::new(&Launch::figure_4());
-        let apex = probe(&m, 0.0).unwrap();
-        assert!((apex.y - m.numeric.apex.y).abs() < 1e-3, "{apex:?}");
-        assert!((apex.analytic.y - m.analytic.apex().y).abs() < 1e-9);
-        let top = probe(&m, 80.0).unwrap();
-        assert_eq!((top.x, top.y, top.t), (0.0, 0.0, 0.0));
-    }
-
-    #[test]
-    fn rows_run_from_launch_to_impact() {
-        let m = Models::new(&Launch::figure_4());
-        let r = rows(&m, 25);
-        assert_eq!(r.len(), 25);
-        assert!(r.windows(2).all(|w| w[1].t > w[0].t && w[1].x > w[0].x));
-        assert_eq!((r[0].t, r[0].x, r[0].y), (0.0, 0.0, 0.0));
-        let last = r[24];
-        assert!((last.t - m.numeric.impact.t).abs() < 0.05, "{last:?}");
-        assert!(last.y.abs() < 2.0, "{last:?}");
-    }
 
     #[test]
     fn scene_has_every_series() {
@@ -428,8 +220,6 @@ mod tests {
         assert_eq!(s.compare.len(), 3);
         assert!(!s.vacuum.is_empty() && !s.f2.is_empty() && !s.f3.is_empty());
         assert!((50..=70).contains(&s.main.analytic.len()));
-        let sweep = Sweep::new(&m.launch);
-        assert_eq!(sweep.exact.len(), SWEEP_POINTS);
-        assert!(sweep.fits(&m.launch));
+        assert!(s.f_floor < s.theta1 && s.f_floor > -89.5);
     }
 }

@@ -1,8 +1,8 @@
 //! x_as(theta0) over 0-90 deg by the quadrature, (11), (12) and (13), with the
 //! current theta0 marked (the paper's Figures 5-7).
 
-use super::scene::{Scene, Sweep};
-use super::{axes, legend, padded, DrawResult, Style, Swatch, GREEN, PURPLE};
+use super::{axes, legend, padded, DrawResult, Input, Swatch, GREEN, PURPLE};
+use crate::physics::sweep::Sweep;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -10,9 +10,11 @@ use plotters::prelude::*;
 pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     sweep: &Sweep,
-    scene: &Scene,
-    style: &Style,
+    input: &Input,
 ) -> DrawResult<DB> {
+    let Input {
+        scene, style, text, ..
+    } = *input;
     root.fill(&style.background())?;
     let narrow = style.narrow(root);
     let hi = sweep
@@ -29,10 +31,19 @@ pub fn draw<DB: DrawingBackend>(
         .max(-0.5 * hi);
     let (fg, ana, muted) = (style.foreground(), style.analytic(), style.muted());
     let entries = [
-        ("exact (3)".to_string(), Swatch::Line(fg, 2.5)),
-        ("formula (11)".to_string(), Swatch::Dots(ana)),
-        ("formula (12)".to_string(), Swatch::Dashed(GREEN, 2.0)),
-        ("formula (13)".to_string(), Swatch::Dotted(PURPLE, 2.5)),
+        (
+            text.get("chart.sweep.exact").to_string(),
+            Swatch::Line(fg, 2.5),
+        ),
+        (text.get("chart.sweep.f11").to_string(), Swatch::Dots(ana)),
+        (
+            text.get("chart.sweep.f12").to_string(),
+            Swatch::Dashed(GREEN, 2.0),
+        ),
+        (
+            text.get("chart.sweep.f13").to_string(),
+            Swatch::Dotted(PURPLE, 2.5),
+        ),
     ];
     let area = legend(root, style, &entries)?;
     let mut chart = axes(
@@ -40,7 +51,7 @@ pub fn draw<DB: DrawingBackend>(
         style,
         narrow,
         (0.0..90.0, padded(lo, hi, 0.06)),
-        ("θ0, deg", "x_as, m"),
+        (text.get("chart.axis.theta0"), text.get("chart.axis.xas")),
     )?;
     let th0 = scene.launch.theta0_deg();
     chart.draw_series(LineSeries::new(
@@ -78,7 +89,10 @@ pub fn draw<DB: DrawingBackend>(
         style.line(fg, 2.0),
     )))?;
     chart.draw_series(std::iter::once(Text::new(
-        format!(" θ0 = {th0:.1}°: {x11:.1} m"),
+        text.fill(
+            "chart.sweep.marker",
+            &[("theta0", &text.num(th0, 1)), ("x", &text.num(x11, 1))],
+        ),
         (th0, hi * 1.03),
         style.font(11.0),
     )))?;

@@ -2,7 +2,7 @@
 //! paper's Figures 2 and 4), the vertical asymptote, the ground, the apex and
 //! the impact; optionally the vacuum parabola and the Figure 2 angles.
 
-use super::scene::{Probe, Scene};
+use super::Input;
 use crate::physics::numeric::Sample;
 use std::ops::Range;
 
@@ -30,7 +30,7 @@ impl Frame {
         )
     }
 }
-use super::{axes, clip_below, legend, Style, Swatch};
+use super::{axes, clip_below, legend, Swatch};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -38,10 +38,15 @@ use plotters::prelude::*;
 /// where the plotting area is.
 pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
-    scene: &Scene,
-    probe: Option<&Probe>,
-    style: &Style,
+    input: &Input,
 ) -> Result<Frame, DrawingAreaErrorKind<DB::ErrorType>> {
+    let Input {
+        scene,
+        probe,
+        style,
+        text,
+        ..
+    } = *input;
     root.fill(&style.background())?;
     let narrow = style.narrow(root);
     let (x11, x_rk4, _) = scene.asymptote;
@@ -66,27 +71,53 @@ pub fn draw<DB: DrawingBackend>(
         style.foreground(),
         style.muted(),
     );
+    let x11_text = text.num(x11, 1);
     let mut entries = vec![
-        ("RK4".to_string(), Swatch::Line(num, 2.5)),
-        ("analytic (10)".to_string(), Swatch::Dots(ana)),
+        (text.get("chart.rk4").to_string(), Swatch::Line(num, 2.5)),
+        (text.get("chart.analytic10").to_string(), Swatch::Dots(ana)),
         (
-            format!("apex H = {:.1} m", scene.apex.y),
+            text.fill(
+                "chart.trajectory.apex",
+                &[("h", &text.num(scene.apex.y, 1))],
+            ),
             Swatch::Triangle(fg),
         ),
         (
-            format!("impact L = {:.1} m", scene.impact_x),
+            text.fill(
+                "chart.trajectory.impact",
+                &[("l", &text.num(scene.impact_x, 1))],
+            ),
             Swatch::Cross(fg),
         ),
         (
-            format!("asymptote (11) {x11:.1} m"),
+            text.fill("chart.trajectory.asymptote", &[("x", &x11_text)]),
             Swatch::Dashed(fg, 1.5),
         ),
     ];
     if !scene.vacuum.is_empty() {
-        entries.push(("vacuum parabola".into(), Swatch::Dashed(muted, 1.5)));
+        entries.push((
+            text.get("chart.trajectory.vacuum").to_string(),
+            Swatch::Dashed(muted, 1.5),
+        ));
     }
     if !scene.compare.is_empty() {
-        entries.push(("θ0 = 20°, 50°, 80°".into(), Swatch::Line(muted, 1.5)));
+        let angles: Vec<String> = scene
+            .compare
+            .iter()
+            .map(|c| {
+                text.fill(
+                    "chart.trajectory.compare_angle",
+                    &[("angle", &text.num(c.theta0, 0))],
+                )
+            })
+            .collect();
+        entries.push((
+            text.fill(
+                "chart.trajectory.compare",
+                &[("angles", &angles.join(", "))],
+            ),
+            Swatch::Line(muted, 1.5),
+        ));
     }
     let area = legend(root, style, &entries)?;
     let mut chart = axes(
@@ -94,7 +125,7 @@ pub fn draw<DB: DrawingBackend>(
         style,
         narrow,
         (xr.clone(), yr.clone()),
-        ("x, m", "y, m"),
+        (text.get("chart.axis.x"), text.get("chart.axis.y")),
     )?;
 
     chart.draw_series(LineSeries::new(
@@ -117,7 +148,10 @@ pub fn draw<DB: DrawingBackend>(
         )?;
         if let Some(&(x, y)) = c.numeric.iter().max_by(|a, b| a.1.total_cmp(&b.1)) {
             chart.draw_series(std::iter::once(Text::new(
-                format!("{:.0}°", c.theta0),
+                text.fill(
+                    "chart.trajectory.compare_angle",
+                    &[("angle", &text.num(c.theta0, 0))],
+                ),
                 (x, y),
                 style.font(11.0).color(&muted),
             )))?;
@@ -154,7 +188,7 @@ pub fn draw<DB: DrawingBackend>(
     // Labelled beside the line when that clears the apex marker; the legend
     // names it with its value either way.
     {
-        let label = format!("x_as = {x11:.1} m (11)");
+        let label = text.fill("chart.trajectory.asymptote_label", &[("x", &x11_text)]);
         let font = style.font(if narrow { 11.0 } else { 12.0 });
         let (tw, _) = root.estimate_text_size(&label, &font).unwrap_or((0, 0));
         let plot_px = chart.plotting_area().dim_in_pixel().0.max(1) as f64;

@@ -16,21 +16,26 @@
 //! - [`exact::Exact`]: the quadratures (3) of the exact V(theta) (2), by adaptive
 //!   Gauss-Kronrod to about 1e-13: the yardstick for the other two.
 //!
-//! [`literature`] holds the asymptote formulas (12) and (13) of section 6, and
-//! [`sweep`] the x_as(theta0) curves of Figures 5-7.
+//! [`models::Models`] holds all three for one launch. [`literature`] holds
+//! the asymptote formulas (12) and (13) of section 6, [`sweep`] the x_as(theta0)
+//! curves of Figures 5-7, and [`vacuum`] the drag-free parabola.
 
 pub mod analytic;
 pub mod drag;
 pub mod exact;
 pub mod literature;
+pub mod models;
 pub mod numeric;
 pub mod params;
 pub mod quadratic;
 pub mod quadrature;
 pub mod roots;
 pub mod sweep;
+pub mod vacuum;
 
-pub use params::{Launch, Param, ParamError};
+pub use crate::schema::Param;
+pub use models::Models;
+pub use params::{Launch, ParamError, Reason};
 
 use serde::Serialize;
 use std::f64::consts::FRAC_PI_2;

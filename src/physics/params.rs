@@ -1,58 +1,47 @@
-//! Launch parameters, validated once at construction.
+//! Launch parameters, validated once at construction against the schema
+//! ([`crate::schema`]): each parameter's `domain` (what it means physically),
+//! then its `supported` range (what f64 can carry), then V0 sqrt(k).
 //!
 //! After [`Launch::new`] returns `Ok`, every model may assume
 //! `V0 > 0`, `0 < theta0 < pi/2`, `k > 0`, `g > 0`, all finite.
 
+use crate::schema::{Interval, Param, Values, SPEED_RATIO_LIMIT};
 use std::fmt;
 
-/// One of the four launch parameters, named as in the paper and the URL.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Param {
-    /// Initial speed V0, m/s.
-    V0,
-    /// Launch angle theta0, degrees at the API.
-    Theta0,
-    /// Drag factor k = 1 / V_term^2, s^2/m^2.
-    K,
-    /// Gravitational acceleration g, m/s^2.
-    G,
+/// Why a value was refused, as the boundary reports it (`reason` of the JS error).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reason {
+    /// Not a number at all (text, nothing, an object).
+    NotANumber,
+    /// Not an object (the parameters), an array (`at`) or a canvas.
+    WrongType,
+    /// NaN or infinite.
+    NotFinite,
+    /// Outside the parameter's domain (or, at the page, its slider range).
+    OutOfRange,
+    /// Physically valid, but the models are not computed for it in f64.
+    Unsupported,
+    /// A required parameter was not given.
+    Required,
+    /// A name the schema does not know.
+    Unknown,
+    /// More items than the boundary accepts.
+    TooMany,
 }
 
-impl Param {
-    /// All parameters, in the order the UI shows them.
-    pub const ALL: [Param; 4] = [Param::V0, Param::Theta0, Param::K, Param::G];
-
-    /// The name used in messages, JSON and the URL.
+impl Reason {
+    /// The name in the JS error's `reason` (`"out-of-range"`).
     pub fn name(self) -> &'static str {
         match self {
-            Param::V0 => "v0",
-            Param::Theta0 => "theta0",
-            Param::K => "k",
-            Param::G => "g",
+            Reason::NotANumber => "not-a-number",
+            Reason::WrongType => "wrong-type",
+            Reason::NotFinite => "not-finite",
+            Reason::OutOfRange => "out-of-range",
+            Reason::Unsupported => "unsupported",
+            Reason::Required => "required",
+            Reason::Unknown => "unknown",
+            Reason::TooMany => "too-many",
         }
-    }
-
-    /// The allowed range, in words with the unit.
-    pub fn range(self) -> &'static str {
-        match self {
-            Param::V0 => "> 0 m/s",
-            Param::Theta0 => "in (0, 90) degrees",
-            Param::K => "> 0 s^2/m^2",
-            Param::G => "> 0 m/s^2",
-        }
-    }
-
-    fn accepts(self, value: f64) -> bool {
-        match self {
-            Param::Theta0 => value > 0.0 && value < 90.0 && value.to_radians() > 0.0, // 5e-324 deg is 0 rad
-            _ => value > 0.0,
-        }
-    }
-}
-
-impl fmt::Display for Param {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
     }
 }
 
@@ -67,7 +56,7 @@ pub enum ParamError {
         /// The value given.
         value: f64,
     },
-    /// The value is finite but outside the allowed range.
+    /// The value is finite but outside the parameter's domain.
     OutOfRange {
         /// Which parameter.
         param: Param,
@@ -84,18 +73,15 @@ pub enum ParamError {
         /// V0 sqrt(k).
         ratio: f64,
     },
-    /// Physically valid, but outside what the models are computed for in
-    /// f64: theta0 within 1e-6 deg of 0 or 90 (alpha1, alpha2 and the RK4
-    /// apex lose every digit), or k or g
-    /// outside [1e-50, 1e50] (lengths such as 1/(g k) and the products in (13)
-    /// would overflow).
+    /// Inside the domain, outside the parameter's `supported` range: theta0
+    /// within 1e-6 deg of 0 or 90 (alpha1, alpha2 and the RK4 apex lose every
+    /// digit), or k or g outside [1e-50, 1e50] (lengths such as 1/(g k) and
+    /// the products in (13) would overflow).
     Unsupported {
         /// Which parameter.
         param: Param,
         /// The value given.
         value: f64,
-        /// The supported range, in words.
-        range: &'static str,
     },
 }
 
@@ -109,29 +95,88 @@ impl ParamError {
             ParamError::SpeedRatio { .. } => Param::V0,
         }
     }
+
+    /// Why it was refused.
+    pub fn reason(&self) -> Reason {
+        match self {
+            ParamError::NotFinite { .. } => Reason::NotFinite,
+            ParamError::OutOfRange { .. } => Reason::OutOfRange,
+            ParamError::SpeedRatio { .. } | ParamError::Unsupported { .. } => Reason::Unsupported,
+        }
+    }
+
+    /// The value refused (for the speed ratio: v0).
+    pub fn value(&self) -> f64 {
+        match *self {
+            ParamError::NotFinite { value, .. }
+            | ParamError::OutOfRange { value, .. }
+            | ParamError::Unsupported { value, .. } => value,
+            ParamError::SpeedRatio { v0, .. } => v0,
+        }
+    }
+
+    /// The interval the value had to be in.
+    pub fn allowed(&self) -> Interval {
+        match *self {
+            ParamError::NotFinite { param, .. } | ParamError::OutOfRange { param, .. } => {
+                param.spec().domain
+            }
+            ParamError::Unsupported { param, .. } => param.spec().supported,
+            ParamError::SpeedRatio { k, .. } => {
+                let s = k.sqrt();
+                Interval::closed(1.0 / SPEED_RATIO_LIMIT / s, SPEED_RATIO_LIMIT / s)
+            }
+        }
+    }
+}
+
+/// A unit in the words of an English message.
+fn unit_words(unit: &str) -> &str {
+    if unit == "deg" {
+        "degrees"
+    } else {
+        unit
+    }
 }
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
             ParamError::NotFinite { param, value } | ParamError::OutOfRange { param, value } => {
+                let s = param.spec();
+                let d = s.domain;
+                let unit = unit_words(s.unit);
+                if d.max.is_infinite() {
+                    let op = if d.min_open { ">" } else { ">=" };
+                    write!(f, "{param} must be {op} {} {unit}", Shown(d.min))?;
+                } else {
+                    let (l, r) = (
+                        if d.min_open { '(' } else { '[' },
+                        if d.max_open { ')' } else { ']' },
+                    );
+                    write!(
+                        f,
+                        "{param} must be in {l}{}, {}{r} {unit}",
+                        Shown(d.min),
+                        Shown(d.max)
+                    )?;
+                }
+                write!(f, ", got {}", Shown(value))
+            }
+            ParamError::Unsupported { param, value } => {
+                let s = param.supported();
                 write!(
                     f,
-                    "{} must be {}, got {}",
-                    param,
-                    param.range(),
-                    Shown(value)
-                )
+                    "{param} = {} is outside the supported range: [{}, {}]",
+                    Shown(value),
+                    Shown(s.min),
+                    Shown(s.max)
+                )?;
+                if param == Param::Theta0 {
+                    f.write_str(" degrees")?;
+                }
+                Ok(())
             }
-            ParamError::Unsupported {
-                param,
-                value,
-                range,
-            } => write!(
-                f,
-                "{param} = {} is outside the supported range: {range}",
-                Shown(value)
-            ),
             ParamError::SpeedRatio { v0, k, ratio } => write!(
                 f,
                 "v0 = {} m/s with k = {} s^2/m^2 gives v0 * sqrt(k) = V0/V_term = {}, \
@@ -144,10 +189,16 @@ impl fmt::Display for ParamError {
     }
 }
 
+impl Param {
+    fn supported(self) -> Interval {
+        self.spec().supported
+    }
+}
+
 impl std::error::Error for ParamError {}
 
 /// A value as messages show it: `95`, `-5`, `NaN`, `1e-100` (not 100 digits).
-struct Shown(f64);
+pub struct Shown(pub f64);
 
 impl fmt::Display for Shown {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -176,51 +227,58 @@ impl fmt::Display for Shown {
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Launch {
-    v0: f64,
+    values: Values,
     theta0: f64,
-    theta0_deg: f64,
-    k: f64,
-    g: f64,
 }
 
 impl Launch {
-    /// The paper's Figure 4 launch (baseball): V0 = 120 m/s, theta0 = 45 deg,
-    /// k = 0.000625 s^2/m^2, g = 9.81 m/s^2.
-    pub const FIGURE_4: (f64, f64, f64, f64) = (120.0, 45.0, 0.000625, 9.81);
-
-    /// Validates and builds a launch. `theta0_deg` is in degrees.
+    /// Validates and builds a launch. `theta0_deg` is in degrees; every other
+    /// parameter of the schema takes its default.
     ///
     /// # Errors
-    /// [`ParamError`] for the first parameter (in the order v0, theta0, k, g)
-    /// that is not finite or not in its range.
+    /// As [`Launch::from_values`].
     pub fn new(v0: f64, theta0_deg: f64, k: f64, g: f64) -> Result<Self, ParamError> {
-        for (param, value) in [
-            (Param::V0, v0),
-            (Param::Theta0, theta0_deg),
-            (Param::K, k),
-            (Param::G, g),
-        ] {
+        Launch::from_values(
+            Values::defaults()
+                .with(Param::V0, v0)
+                .with(Param::Theta0, theta0_deg)
+                .with(Param::K, k)
+                .with(Param::G, g),
+        )
+    }
+
+    /// Validates and builds a launch from one value per parameter.
+    ///
+    /// # Errors
+    /// [`ParamError`] for the first parameter (in schema order) that is not
+    /// finite or not in its domain; then for the first outside its supported
+    /// range; then [`ParamError::SpeedRatio`].
+    pub fn from_values(values: Values) -> Result<Self, ParamError> {
+        for (param, value) in values.iter() {
             check(param, value)?;
         }
-        supported(v0, theta0_deg, k, g)?;
+        for (param, value) in values.iter() {
+            if !param.supported().contains(value) {
+                return Err(ParamError::Unsupported { param, value });
+            }
+        }
+        let (v0, k) = (values[Param::V0], values[Param::K]);
+        let ratio = v0 * k.sqrt();
+        if !(1.0 / SPEED_RATIO_LIMIT..=SPEED_RATIO_LIMIT).contains(&ratio) {
+            return Err(ParamError::SpeedRatio { v0, k, ratio });
+        }
         Ok(Launch {
-            v0,
-            theta0: theta0_deg.to_radians(),
-            theta0_deg,
-            k,
-            g,
+            values,
+            theta0: values[Param::Theta0].to_radians(),
         })
     }
 
-    /// The paper's Figure 4 launch.
+    /// The paper's Figure 4 launch: every parameter at its default.
     pub fn figure_4() -> Self {
-        let (v0, th, k, g) = Self::FIGURE_4;
+        let values = Values::defaults();
         Launch {
-            v0,
-            theta0: th.to_radians(),
-            theta0_deg: th,
-            k,
-            g,
+            values,
+            theta0: values[Param::Theta0].to_radians(),
         }
     }
 
@@ -229,12 +287,16 @@ impl Launch {
     /// # Errors
     /// As [`Launch::new`], for theta0.
     pub fn with_theta0(&self, theta0_deg: f64) -> Result<Self, ParamError> {
-        Launch::new(self.v0, theta0_deg, self.k, self.g)
+        Launch::from_values(self.values.with(Param::Theta0, theta0_deg))
     }
 
+    /// Every parameter, as given.
+    pub fn values(&self) -> &Values {
+        &self.values
+    }
     /// Initial speed V0, m/s.
     pub fn v0(&self) -> f64 {
-        self.v0
+        self.values[Param::V0]
     }
     /// Launch angle theta0, radians.
     pub fn theta0(&self) -> f64 {
@@ -242,66 +304,87 @@ impl Launch {
     }
     /// Launch angle theta0, degrees.
     pub fn theta0_deg(&self) -> f64 {
-        self.theta0_deg
+        self.values[Param::Theta0]
     }
     /// Drag factor k, s^2/m^2.
     pub fn k(&self) -> f64 {
-        self.k
+        self.values[Param::K]
     }
     /// Gravity g, m/s^2.
     pub fn g(&self) -> f64 {
-        self.g
+        self.values[Param::G]
     }
     /// Terminal speed V_term = 1/sqrt(k), m/s.
     pub fn v_term(&self) -> f64 {
-        1.0 / self.k.sqrt()
+        1.0 / self.k().sqrt()
     }
     /// The dimensionless launch speed V0 sqrt(k) = V0 / V_term.
     pub fn speed_ratio(&self) -> f64 {
-        self.v0 * self.k.sqrt()
+        self.v0() * self.k().sqrt()
     }
 }
 
-/// The limits of [`ParamError::Unsupported`].
-pub const THETA0_MARGIN_DEG: f64 = 1e-6;
-/// V0 sqrt(k) is kept in [1/SPEED_RATIO_LIMIT, SPEED_RATIO_LIMIT].
-pub const SPEED_RATIO_LIMIT: f64 = 1e4;
-/// k and g are kept in [1/SCALE_LIMIT, SCALE_LIMIT].
-pub const SCALE_LIMIT: f64 = 1e50;
-
-fn supported(v0: f64, theta0_deg: f64, k: f64, g: f64) -> Result<(), ParamError> {
-    let unsupported = |param, value, range| {
-        Err(ParamError::Unsupported {
-            param,
-            value,
-            range,
-        })
-    };
-    if !(THETA0_MARGIN_DEG..=90.0 - THETA0_MARGIN_DEG).contains(&theta0_deg) {
-        return unsupported(Param::Theta0, theta0_deg, "[1e-6, 89.999999] degrees");
-    }
-    for (param, value) in [(Param::K, k), (Param::G, g)] {
-        if !(1.0 / SCALE_LIMIT..=SCALE_LIMIT).contains(&value) {
-            return unsupported(param, value, "[1e-50, 1e50]");
-        }
-    }
-    let ratio = v0 * k.sqrt();
-    if !(1.0 / SPEED_RATIO_LIMIT..=SPEED_RATIO_LIMIT).contains(&ratio) {
-        return Err(ParamError::SpeedRatio { v0, k, ratio });
-    }
-    Ok(())
-}
-
-/// Checks one parameter on its own (the UI validates fields one at a time).
+/// Checks one parameter on its own against its domain (the UI validates
+/// fields one at a time).
 ///
 /// # Errors
-/// [`ParamError`] if `value` is not finite or not in the range of `param`.
+/// [`ParamError`] if `value` is not finite or not in the domain of `param`.
 pub fn check(param: Param, value: f64) -> Result<f64, ParamError> {
     if !value.is_finite() {
         Err(ParamError::NotFinite { param, value })
-    } else if !param.accepts(value) {
+    } else if !param.spec().domain.contains(value)
+        // 5e-324 deg is 0 rad
+        || (param == Param::Theta0 && value.to_radians() <= 0.0)
+    {
         Err(ParamError::OutOfRange { param, value })
     } else {
         Ok(value)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_name_the_parameter_its_value_and_range() {
+        let cases = [
+            (
+                Launch::new(-5.0, 45.0, 0.000625, 9.81),
+                "v0 must be > 0 m/s, got -5",
+            ),
+            (
+                Launch::new(120.0, 95.0, 0.000625, 9.81),
+                "theta0 must be in (0, 90) degrees, got 95",
+            ),
+            (
+                Launch::new(120.0, 45.0, 0.0, 9.81),
+                "k must be > 0 s^2/m^2, got 0",
+            ),
+            (
+                Launch::new(120.0, 1e-7, 0.000625, 9.81),
+                "theta0 = 1e-7 is outside the supported range: [1e-6, 89.999999] degrees",
+            ),
+            (
+                Launch::new(120.0, 45.0, 0.000625, 1e51),
+                "g = 1e51 is outside the supported range: [1e-50, 1e50]",
+            ),
+        ];
+        for (r, text) in cases {
+            assert_eq!(r.unwrap_err().to_string(), text);
+        }
+    }
+
+    #[test]
+    fn errors_carry_their_data() {
+        let e = Launch::new(120.0, 95.0, 0.000625, 9.81).unwrap_err();
+        assert_eq!(
+            (e.param(), e.reason(), e.value()),
+            (Param::Theta0, Reason::OutOfRange, 95.0)
+        );
+        assert_eq!((e.allowed().min, e.allowed().max), (0.0, 90.0));
+        let e = Launch::new(1e6, 45.0, 1.0, 9.81).unwrap_err();
+        assert_eq!((e.param(), e.reason()), (Param::V0, Reason::Unsupported));
+        assert!((e.allowed().max - 1e4).abs() < 1e-9);
     }
 }

@@ -60,3 +60,25 @@ pub fn newton_bracketed(
     }
     Some(x)
 }
+
+/// Bisection for the boundary of a monotone predicate: `below(lo)` is true,
+/// `below(hi)` false; returns `hi` after `iterations` halvings (an upper
+/// bound within `(hi - lo) / 2^iterations` of the boundary).
+///
+/// # Examples
+/// ```
+/// use projectile_widget::physics::roots::bisect;
+/// let r = bisect(|x| x * x < 2.0, 0.0, 2.0, 60);
+/// assert!((r - 2f64.sqrt()).abs() < 1e-15);
+/// ```
+pub fn bisect(below: impl Fn(f64) -> bool, mut lo: f64, mut hi: f64, iterations: u32) -> f64 {
+    for _ in 0..iterations {
+        let mid = 0.5 * (lo + hi);
+        if below(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    hi
+}

@@ -1,12 +1,18 @@
-//! x_as(theta0) for fixed V0, k, g: the data behind Figures 5-7.
+//! x_as(theta0) for fixed V0, k, g: the data behind Figures 5-7, and the one
+//! sweep the widget's fourth chart draws ([`Sweep`], also what `cargo bench` times).
 
 use super::analytic::Analytic;
 use super::exact::Exact;
 use super::literature::{formula_12, formula_13};
 use super::numeric::{Numeric, STEP_FRACTION};
 use super::params::{Launch, ParamError};
-use super::Trajectory;
 use serde::Serialize;
+
+/// Launch angles of the widget's sweep.
+pub const SWEEP_POINTS: usize = 91;
+/// Relative tolerance of the widget sweep's quadratures: a pixel is about 1e-3
+/// of the axis, and 1e-8 costs a third of the 1e-13 reference.
+pub const SWEEP_TOLERANCE: f64 = 1e-8;
 
 /// How x_as is computed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -33,19 +39,20 @@ impl Method {
         Method::Formula13,
     ];
 
-    /// x_as for one launch.
-    pub fn asymptote(self, launch: &Launch) -> f64 {
+    /// x_as for one launch; `tolerance` is the quadrature's relative
+    /// tolerance (only [`Method::Exact`] uses it).
+    pub fn asymptote(self, launch: &Launch, tolerance: f64) -> f64 {
         match self {
             Method::Analytic => Analytic::new(launch).asymptote_11(),
             Method::Numeric => Numeric::solve_with(launch, STEP_FRACTION, false).asymptote,
-            Method::Exact => Exact::new(launch).asymptote(),
+            Method::Exact => Exact::new(launch).asymptote_to(tolerance),
             Method::Formula12 => formula_12(launch),
             Method::Formula13 => formula_13(launch).x_as,
         }
     }
 }
 
-/// `n` launch angles evenly spaced over [0.5, 89.5] degrees (the supported range).
+/// `n` launch angles evenly spaced over [0.5, 89.5] degrees (the page's range).
 pub fn theta0_grid(n: usize) -> Vec<f64> {
     let n = n.max(2);
     (0..n)
@@ -57,8 +64,92 @@ pub fn theta0_grid(n: usize) -> Vec<f64> {
 ///
 /// # Errors
 /// [`ParamError`] if a grid angle is not in (0, 90).
-pub fn sweep(base: &Launch, grid: &[f64], method: Method) -> Result<Vec<(f64, f64)>, ParamError> {
+pub fn sweep(
+    base: &Launch,
+    grid: &[f64],
+    method: Method,
+    tolerance: f64,
+) -> Result<Vec<(f64, f64)>, ParamError> {
     grid.iter()
-        .map(|&th| Ok((th, method.asymptote(&base.with_theta0(th)?))))
+        .map(|&th| Ok((th, method.asymptote(&base.with_theta0(th)?, tolerance))))
         .collect()
+}
+
+/// x_as(theta0) by the quadrature, (11), (12) and (13), for the sweep chart.
+/// RK4 is left out: the quadrature is the reference (RK4 agrees to 1e-7 and
+/// costs three times as much).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sweep {
+    /// (V0, k, g) the sweep was computed for.
+    pub key: (f64, f64, f64),
+    /// (theta0 deg, x_as) by quadrature.
+    pub exact: Vec<(f64, f64)>,
+    /// By (11).
+    pub analytic: Vec<(f64, f64)>,
+    /// By (12).
+    pub formula12: Vec<(f64, f64)>,
+    /// By (13).
+    pub formula13: Vec<(f64, f64)>,
+}
+
+impl Sweep {
+    /// The sweep over `n` angles of [`theta0_grid`] for the launch's V0, k and
+    /// g, with the quadrature at relative `tolerance`.
+    pub fn new(launch: &Launch, n: usize, tolerance: f64) -> Self {
+        let mut s = Sweep {
+            key: Sweep::key_of(launch),
+            exact: Vec::with_capacity(n),
+            analytic: Vec::with_capacity(n),
+            formula12: Vec::with_capacity(n),
+            formula13: Vec::with_capacity(n),
+        };
+        for th in theta0_grid(n) {
+            let Ok(l) = launch.with_theta0(th) else {
+                continue;
+            };
+            s.exact.push((th, Method::Exact.asymptote(&l, tolerance)));
+            s.analytic
+                .push((th, Method::Analytic.asymptote(&l, tolerance)));
+            s.formula12
+                .push((th, Method::Formula12.asymptote(&l, tolerance)));
+            s.formula13
+                .push((th, Method::Formula13.asymptote(&l, tolerance)));
+        }
+        s
+    }
+
+    /// The widget's sweep: [`SWEEP_POINTS`] angles at [`SWEEP_TOLERANCE`].
+    pub fn widget(launch: &Launch) -> Self {
+        Sweep::new(launch, SWEEP_POINTS, SWEEP_TOLERANCE)
+    }
+
+    fn key_of(launch: &Launch) -> (f64, f64, f64) {
+        (launch.v0(), launch.k(), launch.g())
+    }
+
+    /// Whether this sweep belongs to the launch (theta0 does not matter).
+    pub fn fits(&self, launch: &Launch) -> bool {
+        self.key == Sweep::key_of(launch)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::Trajectory;
+
+    #[test]
+    fn the_widget_sweep_matches_the_reference_to_its_tolerance() {
+        let l = Launch::figure_4();
+        let s = Sweep::widget(&l);
+        assert_eq!(s.exact.len(), SWEEP_POINTS);
+        assert!(s.fits(&l) && s.fits(&l.with_theta0(30.0).unwrap()));
+        for &(th, x) in s.exact.iter().step_by(10) {
+            let reference = Exact::new(&l.with_theta0(th).unwrap()).asymptote();
+            assert!(
+                ((x - reference) / reference).abs() < 1e-7,
+                "{th}: {x} vs {reference}"
+            );
+        }
+    }
 }

@@ -1,29 +1,39 @@
 //! The one thin wasm boundary: JS values in, validated Rust types, JS values out.
-//! Everything below it (physics, scene, charts) is plain Rust, tested natively.
+//! Everything below it (schema, physics, scene, charts) is plain Rust, tested natively.
 //!
 //! JS API (wasm-bindgen `--target web`):
 //!
 //! ```text
 //! solve({v0, theta0, k, g?, at?}) -> object     // the schema of crate::solution
-//! new Widget({trajectory?, angle?, approximation?, sweep?})   // HTMLCanvasElements
+//! new Widget({trajectory?, angle?, ...}, catalog?)  // canvases by chart name; the text catalog
 //! widget.set({v0, theta0, k, g?, vacuum?, compare?}) -> object  // validates, redraws
-//! widget.set_pixel_ratio(dpr); widget.set_dark(bool); widget.redraw()
+//! widget.set_pixel_ratio(dpr); widget.set_dark(bool); widget.set_text(catalog); widget.redraw()
+//! widget.probe(theta?); widget.probe_at(px, py); widget.points(n)
 //! widget.csv() -> string; widget.csv_name() -> string
 //! ```
 //!
-//! Invalid input throws a JS `Error` whose message names the parameter, its
-//! value and the allowed range; the widget keeps its previous state.
+//! The parameters are read by the schema ([`crate::schema`]): a parameter
+//! that is not `required` takes its default. Invalid input throws a JS
+//! `Error` with `param`, `reason` (`out-of-range`, `not-a-number`,
+//! `unsupported`, `required`, `unknown`, `too-many`, ...) and, where they
+//! apply, `value`, `min`, `max`, `minOpen`, `maxOpen` ([`js_error`], the one
+//! conversion); the widget keeps its previous state.
 
 mod canvas;
 
-use crate::chart::scene::{probe, rows, Overlays, Scene, Sweep};
-use crate::chart::trajectory::{nearest_theta, Frame};
-use crate::chart::{angle, approximation, sweep, trajectory, Style};
+use crate::chart::scene::{Overlays, Scene};
+use crate::chart::text::Text;
+use crate::chart::trajectory::nearest_theta;
+use crate::chart::{ChartKind, Frame, Input, Style};
 use crate::export::{csv_file_name, trajectory_csv};
-use crate::physics::Launch;
-use crate::solution::{Models, Solution};
-use js_sys::{Array, Reflect};
+use crate::physics::sweep::Sweep;
+use crate::physics::{Launch, Models, Reason};
+use crate::probe::{probe, rows};
+use crate::schema::{Param, Values, FLAGS};
+use crate::solution::{Fault, Solution, MAX_AT};
+use js_sys::{Array, Object, Reflect};
 use plotters::prelude::*;
+use std::collections::HashMap;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
@@ -34,14 +44,34 @@ pub fn start() {
     console_error_panic_hook::set_once();
 }
 
-fn field(obj: &JsValue, name: &str) -> Result<JsValue, JsError> {
-    if !obj.is_object() {
-        return Err(JsError::new(
-            "parameters must be an object like {v0, theta0, k, g}",
-        ));
+fn set(target: &JsValue, key: &str, value: &JsValue) {
+    // Setting a property on a fresh Error cannot fail.
+    let _ = Reflect::set(target, &JsValue::from_str(key), value);
+}
+
+/// The one conversion of a Rust error into a JS `Error` carrying its data.
+pub fn js_error(f: &Fault) -> JsValue {
+    let e: JsValue = js_sys::Error::new(&f.message).into();
+    set(&e, "param", &JsValue::from_str(&f.param));
+    set(&e, "reason", &JsValue::from_str(f.reason.name()));
+    if let Some(v) = f.value {
+        set(&e, "value", &v.into());
     }
-    Reflect::get(obj, &JsValue::from_str(name))
-        .map_err(|_| JsError::new(&format!("cannot read {name}")))
+    if let Some(i) = f.allowed {
+        set(&e, "min", &i.min.into());
+        set(&e, "max", &i.max.into());
+        set(&e, "minOpen", &i.min_open.into());
+        set(&e, "maxOpen", &i.max_open.into());
+    }
+    e
+}
+
+fn fault(param: &str, reason: Reason, message: String) -> JsValue {
+    js_error(&Fault::new(param, reason, message))
+}
+
+fn field(obj: &JsValue, name: &str) -> JsValue {
+    Reflect::get(obj, &JsValue::from_str(name)).unwrap_or(JsValue::UNDEFINED)
 }
 
 fn describe(v: &JsValue) -> String {
@@ -58,145 +88,242 @@ fn describe(v: &JsValue) -> String {
     }
 }
 
-fn number(obj: &JsValue, name: &str, unit: &str, default: Option<f64>) -> Result<f64, JsError> {
-    let v = field(obj, name)?;
-    if v.is_undefined() {
-        if let Some(d) = default {
-            return Ok(d);
+/// Checks that `obj` is an object whose keys are all in `known` (at most
+/// `known.len()` keys are looked at, so a huge object costs nothing).
+fn only_known(obj: &JsValue, known: &[&str]) -> Result<(), JsValue> {
+    if !obj.is_object() {
+        return Err(fault(
+            "params",
+            Reason::WrongType,
+            "parameters must be an object like {v0, theta0, k, g}".into(),
+        ));
+    }
+    let keys = Object::keys(obj.unchecked_ref::<Object>());
+    for key in keys.iter().take(known.len() + 1) {
+        let key = key.as_string().unwrap_or_default();
+        if !known.contains(&key.as_str()) {
+            let shown: String = key.chars().take(60).collect();
+            return Err(fault(
+                &shown,
+                Reason::Unknown,
+                format!(
+                    "unknown parameter {shown}: expected one of {}",
+                    known.join(", ")
+                ),
+            ));
         }
     }
-    v.as_f64().ok_or_else(|| {
-        JsError::new(&format!(
-            "{name} must be a number ({unit}), got {}",
-            describe(&v)
-        ))
-    })
+    Ok(())
 }
 
-fn flag(obj: &JsValue, name: &str) -> Result<bool, JsError> {
-    Ok(field(obj, name)?.is_truthy())
+/// Every parameter of the schema from `obj`: a number, or the default when
+/// the parameter is not required and not given.
+fn values(obj: &JsValue) -> Result<Values, JsValue> {
+    let mut out = Values::defaults();
+    for p in Param::ALL {
+        let spec = p.spec();
+        let v = field(obj, spec.name);
+        if v.is_undefined() && !spec.required {
+            continue;
+        }
+        out[p] = v.as_f64().ok_or_else(|| {
+            let reason = if v.is_undefined() {
+                Reason::Required
+            } else {
+                Reason::NotANumber
+            };
+            fault(
+                spec.name,
+                reason,
+                format!(
+                    "{} must be a number ({}), got {}",
+                    spec.name,
+                    spec.unit.replace("deg", "degrees"),
+                    describe(&v)
+                ),
+            )
+        })?;
+    }
+    Ok(out)
 }
 
-fn launch(obj: &JsValue) -> Result<Launch, JsError> {
-    let v0 = number(obj, "v0", "m/s", None)?;
-    let theta0 = number(obj, "theta0", "degrees", None)?;
-    let k = number(obj, "k", "s^2/m^2", None)?;
-    let g = number(obj, "g", "m/s^2", Some(9.81))?;
-    Launch::new(v0, theta0, k, g).map_err(|e| JsError::new(&e.to_string()))
+fn launch(obj: &JsValue) -> Result<Launch, JsValue> {
+    Launch::from_values(values(obj)?).map_err(|e| js_error(&(&e).into()))
 }
 
-fn to_js(solution: &Solution) -> Result<JsValue, JsError> {
-    serde_wasm_bindgen::to_value(solution).map_err(|e| JsError::new(&e.to_string()))
+fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsValue> {
+    serde_wasm_bindgen::to_value(value)
+        .map_err(|e| fault("result", Reason::WrongType, e.to_string()))
+}
+
+fn names_with(extra: &[&'static str]) -> Vec<&'static str> {
+    Param::ALL
+        .iter()
+        .map(|p| p.name())
+        .chain(extra.iter().copied())
+        .collect()
+}
+
+fn angles(list: &JsValue) -> Result<Vec<f64>, JsValue> {
+    if list.is_undefined() || list.is_null() {
+        return Ok(Vec::new());
+    }
+    let list: &Array = list.dyn_ref().ok_or_else(|| {
+        fault(
+            "at",
+            Reason::WrongType,
+            "at must be an array of angles in degrees".into(),
+        )
+    })?;
+    let n = list.length() as usize;
+    if n > MAX_AT {
+        return Err(js_error(
+            &(&crate::solution::SolveError::TooMany { given: n }).into(),
+        ));
+    }
+    list.iter()
+        .enumerate()
+        .map(|(i, item)| {
+            item.as_f64().ok_or_else(|| {
+                fault(
+                    "at",
+                    Reason::NotANumber,
+                    format!(
+                        "at[{i}] must be a number (degrees), got {}",
+                        describe(&item)
+                    ),
+                )
+            })
+        })
+        .collect()
 }
 
 /// Solves one launch and returns the schema of `examples/solve` as a JS object.
 ///
 /// # Errors
-/// A JS `Error` naming the first invalid parameter.
+/// A JS `Error` naming the first invalid parameter (see [`js_error`]).
 #[wasm_bindgen]
-pub fn solve(params: JsValue) -> Result<JsValue, JsError> {
+pub fn solve(params: JsValue) -> Result<JsValue, JsValue> {
+    only_known(&params, &names_with(&["at"]))?;
     let l = launch(&params)?;
-    let at_value = field(&params, "at")?;
-    let mut at = Vec::new();
-    if !at_value.is_undefined() && !at_value.is_null() {
-        let list: Array = at_value
-            .dyn_into()
-            .map_err(|_| JsError::new("at must be an array of angles in degrees"))?;
-        for (i, item) in list.iter().enumerate() {
-            at.push(item.as_f64().ok_or_else(|| {
-                JsError::new(&format!(
-                    "at[{i}] must be a number (degrees), got {}",
-                    describe(&item)
-                ))
-            })?);
-        }
-    }
-    let solution = Models::new(&l)
-        .solution(&at)
-        .map_err(|e| JsError::new(&e.to_string()))?;
+    let at = angles(&field(&params, "at"))?;
+    let solution = Solution::of(&Models::new(&l), &at).map_err(|e| js_error(&(&e).into()))?;
     to_js(&solution)
 }
 
 /// A widget: owns its canvases and its last good state.
 #[wasm_bindgen]
 pub struct Widget {
-    canvases: [Option<HtmlCanvasElement>; 4],
+    canvases: Vec<(ChartKind, HtmlCanvasElement)>,
     style: Style,
+    text: Text,
     overlays: Overlays,
     models: Option<Models>,
     scene: Option<Scene>,
     sweep: Option<Sweep>,
     probe_theta: Option<f64>,
     frame: Option<Frame>,
+    /// Test hook: fail the next redraw after its first chart.
+    #[cfg(feature = "test-hooks")]
+    fail_next_draw: bool,
 }
 
-const CHARTS: [&str; 4] = ["trajectory", "angle", "approximation", "sweep"];
+fn catalog(text: &JsValue) -> Text {
+    if text.is_undefined() || text.is_null() {
+        return Text::default();
+    }
+    let all: HashMap<String, String> =
+        serde_wasm_bindgen::from_value(text.clone()).unwrap_or_default();
+    Text::new(
+        all.into_iter()
+            .filter(|(k, _)| k.starts_with("chart.") || k.starts_with("number."))
+            .collect(),
+    )
+}
 
 #[wasm_bindgen]
 impl Widget {
-    /// `canvases`: `{trajectory, angle, approximation, sweep}`, any may be missing.
+    /// `canvases`: `{trajectory, angle, approximation, sweep}` by chart name,
+    /// any may be missing; `text`: the page's catalog (its `chart.*` keys).
     ///
     /// # Errors
     /// If a given entry is not a canvas.
     #[wasm_bindgen(constructor)]
-    pub fn new(canvases: JsValue) -> Result<Widget, JsError> {
-        let mut slots: [Option<HtmlCanvasElement>; 4] = Default::default();
-        for (slot, name) in slots.iter_mut().zip(CHARTS) {
-            let v = field(&canvases, name)?;
+    pub fn new(canvases: JsValue, text: JsValue) -> Result<Widget, JsValue> {
+        if !canvases.is_object() {
+            return Err(fault(
+                "canvases",
+                Reason::WrongType,
+                "canvases must be an object of <canvas> elements by chart name".into(),
+            ));
+        }
+        let mut list = Vec::new();
+        for kind in ChartKind::ALL {
+            let v = field(&canvases, kind.name());
             if v.is_undefined() || v.is_null() {
                 continue;
             }
-            *slot = Some(
-                v.dyn_into::<HtmlCanvasElement>()
-                    .map_err(|_| JsError::new(&format!("{name} must be a <canvas> element")))?,
-            );
+            let canvas = v.dyn_into::<HtmlCanvasElement>().map_err(|_| {
+                fault(
+                    kind.name(),
+                    Reason::WrongType,
+                    format!("{} must be a <canvas> element", kind.name()),
+                )
+            })?;
+            list.push((kind, canvas));
         }
         Ok(Widget {
-            canvases: slots,
+            canvases: list,
             style: Style::default(),
+            text: catalog(&text),
             overlays: Overlays::default(),
             models: None,
             scene: None,
             sweep: None,
             probe_theta: None,
             frame: None,
+            #[cfg(feature = "test-hooks")]
+            fail_next_draw: false,
         })
+    }
+
+    fn wants_sweep(&self) -> bool {
+        self.canvases.iter().any(|(k, _)| k.needs_sweep())
     }
 
     /// Validates, recomputes, redraws; returns the solve() object.
     ///
     /// # Errors
-    /// A JS `Error` naming the invalid parameter; the previous state stays.
-    pub fn set(&mut self, params: JsValue) -> Result<JsValue, JsError> {
+    /// A JS `Error` naming the invalid parameter; the previous state stays,
+    /// drawn. A failure while drawing restores and redraws the previous state.
+    pub fn set(&mut self, params: JsValue) -> Result<JsValue, JsValue> {
+        only_known(&params, &names_with(&FLAGS))?;
         let l = launch(&params)?;
         let overlays = Overlays {
-            vacuum: flag(&params, "vacuum")?,
-            compare: flag(&params, "compare")?,
+            vacuum: field(&params, FLAGS[0]).is_truthy(),
+            compare: field(&params, FLAGS[1]).is_truthy(),
         };
         let models = Models::new(&l);
-        let solution = models
-            .solution(&[])
-            .map_err(|e| JsError::new(&e.to_string()))?;
+        let solution = Solution::of(&models, &[]).map_err(|e| js_error(&(&e).into()))?;
         let sweep = match self.sweep.take() {
             Some(s) if s.fits(&l) => Some(s),
-            _ if self.canvases[3].is_some() => Some(Sweep::new(&l)),
+            _ if self.wants_sweep() => Some(Sweep::widget(&l)),
             _ => None,
         };
         let previous = (
             self.scene.replace(Scene::new(&models, overlays)),
             self.models.replace(models),
             self.overlays,
+            std::mem::replace(&mut self.sweep, sweep),
         );
-        self.sweep = sweep;
         self.overlays = overlays;
         if let Err(e) = self.redraw() {
             // Keep the state atomic: the charts, csv() and probe() go on
             // describing the last launch that was drawn.
-            (self.scene, self.models, self.overlays) = previous;
-            self.sweep = match (&self.models, &self.canvases[3]) {
-                (Some(m), Some(_)) => Some(Sweep::new(&m.launch)),
-                _ => None,
-            };
+            (self.scene, self.models, self.overlays, self.sweep) = previous;
+            if self.wants_sweep() && self.sweep.is_none() {
+                self.sweep = self.models.as_ref().map(|m| Sweep::widget(&m.launch));
+            }
             let _ = self.redraw();
             return Err(e);
         }
@@ -215,35 +342,60 @@ impl Widget {
         self.style.dark = dark;
     }
 
+    /// The words of the charts: the page's catalog (its `chart.*` and `number.*` keys).
+    pub fn set_text(&mut self, text: JsValue) {
+        self.text = catalog(&text);
+    }
+
+    /// Test hook (cargo feature `test-hooks`): the next redraw fails after
+    /// drawing its first chart, as a canvas error would.
+    #[cfg(feature = "test-hooks")]
+    pub fn fail_next_draw(&mut self) {
+        self.fail_next_draw = true;
+    }
+
     /// Redraws every chart at its canvas's current backing size.
     ///
     /// # Errors
     /// If a canvas cannot be drawn on.
-    pub fn redraw(&mut self) -> Result<(), JsError> {
+    pub fn redraw(&mut self) -> Result<(), JsValue> {
         let (Some(scene), Some(models)) = (&self.scene, &self.models) else {
             return Ok(());
         };
         let probed = self.probe_theta.and_then(|th| probe(models, th));
-        for (i, canvas) in self.canvases.iter().enumerate() {
-            let Some(canvas) = canvas else { continue };
+        let input = Input {
+            scene,
+            sweep: self.sweep.as_ref(),
+            probe: probed.as_ref(),
+            style: &self.style,
+            text: &self.text,
+        };
+        for (i, (kind, canvas)) in self.canvases.iter().enumerate() {
+            #[cfg(feature = "test-hooks")]
+            if i == 1 && std::mem::take(&mut self.fail_next_draw) {
+                return Err(fault(
+                    kind.name(),
+                    Reason::WrongType,
+                    "injected draw failure".into(),
+                ));
+            }
+            let _ = i;
             if canvas.width() == 0 || canvas.height() == 0 {
                 continue;
             }
-            let backend = canvas::MeasuredCanvas::new(canvas)
-                .ok_or_else(|| JsError::new(&format!("{} canvas has no 2D context", CHARTS[i])))?;
-            let root = backend.into_drawing_area();
-            let drawn = match i {
-                0 => trajectory::draw(&root, scene, probed.as_ref(), &self.style).map(|f| {
-                    self.frame = Some(f);
-                }),
-                1 => angle::draw(&root, scene, &self.style),
-                2 => approximation::draw(&root, scene, &self.style),
-                _ => match &self.sweep {
-                    Some(s) => sweep::draw(&root, s, scene, &self.style),
-                    None => Ok(()),
-                },
+            let fail = |e: String| {
+                fault(
+                    kind.name(),
+                    Reason::WrongType,
+                    format!("{} chart: {e}", kind.name()),
+                )
             };
-            drawn.map_err(|e| JsError::new(&format!("{} chart: {e}", CHARTS[i])))?;
+            let backend = canvas::MeasuredCanvas::new(canvas)
+                .ok_or_else(|| fail("the canvas has no 2D context".into()))?;
+            let root = backend.into_drawing_area();
+            if let Some(frame) = kind.draw(&root, &input).map_err(|e| fail(e.to_string()))? {
+                self.frame = Some(frame);
+            }
         }
         Ok(())
     }
@@ -254,16 +406,15 @@ impl Widget {
     ///
     /// # Errors
     /// If the chart cannot be redrawn.
-    pub fn probe(&mut self, theta_deg: Option<f64>) -> Result<JsValue, JsError> {
+    pub fn probe(&mut self, theta_deg: Option<f64>) -> Result<JsValue, JsValue> {
         self.probe_theta = theta_deg.filter(|t| t.is_finite());
         self.redraw()?;
-        let point = match (&self.models, self.probe_theta) {
-            (Some(m), Some(th)) => probe(m, th),
-            _ => None,
-        };
-        match point {
-            Some(p) => serde_wasm_bindgen::to_value(&p).map_err(|e| JsError::new(&e.to_string())),
-            None => Ok(JsValue::UNDEFINED),
+        match (&self.models, self.probe_theta) {
+            (Some(m), Some(th)) => match probe(m, th) {
+                Some(p) => to_js(&p),
+                None => Ok(JsValue::UNDEFINED),
+            },
+            _ => Ok(JsValue::UNDEFINED),
         }
     }
 
@@ -282,9 +433,9 @@ impl Widget {
     ///
     /// # Errors
     /// Never in practice (serialisation of plain numbers).
-    pub fn points(&self, n: usize) -> Result<JsValue, JsError> {
+    pub fn points(&self, n: usize) -> Result<JsValue, JsValue> {
         let r = self.models.as_ref().map(|m| rows(m, n)).unwrap_or_default();
-        serde_wasm_bindgen::to_value(&r).map_err(|e| JsError::new(&e.to_string()))
+        to_js(&r)
     }
 
     /// The current trajectory as CSV (see `crate::export`).

@@ -103,6 +103,7 @@ fn clippy_wasm() -> Result<()> {
         "-p",
         "projectile-widget",
         "--all-targets",
+        "--all-features",
         "--target",
         WASM_TARGET,
         "--",
@@ -120,8 +121,16 @@ fn browser_tests() -> Result<()> {
     tools::ensure_wasm_bindgen_cli()?; // provides wasm-bindgen-test-runner
     let browser = tools::ensure_chromium()?;
     let mut cmd = util::cargo();
-    cmd.args(["test", "-p", "projectile-widget", "--target", WASM_TARGET])
-        .env("CHROMEDRIVER", &browser.chromedriver);
+    cmd.args([
+        "test",
+        "-p",
+        "projectile-widget",
+        "--features",
+        "test-hooks",
+        "--target",
+        WASM_TARGET,
+    ])
+    .env("CHROMEDRIVER", &browser.chromedriver);
     let webdriver_json = util::root().join("webdriver.json");
     if webdriver_json.is_file() {
         cmd.env("WASM_BINDGEN_TEST_WEBDRIVER_JSON", webdriver_json);

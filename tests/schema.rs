@@ -1,0 +1,87 @@
+//! The schema is the one source of the parameters' facts: the generated page
+//! module, the README's URL table and the tests' launch grid all agree with it.
+
+#![cfg(not(target_arch = "wasm32"))]
+
+mod common;
+
+use projectile_widget::chart::ChartKind;
+use projectile_widget::codegen::{schema_module, SCHEMA_PATH};
+use projectile_widget::schema::{Param, FLAGS};
+
+fn repo_file(path: &str) -> String {
+    let full = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path);
+    std::fs::read_to_string(&full).unwrap_or_else(|e| panic!("{}: {e}", full.display()))
+}
+
+#[test]
+fn the_committed_page_schema_is_current() {
+    assert!(
+        repo_file(SCHEMA_PATH) == schema_module(),
+        "{SCHEMA_PATH} is stale: run `cargo xtask schema` and commit it"
+    );
+}
+
+/// The cells of the README's URL-parameter table row for `name`.
+fn url_row(readme: &str, name: &str) -> Vec<String> {
+    let start = format!("| `{name}` |");
+    let line = readme
+        .lines()
+        .find(|l| l.starts_with(&start))
+        .unwrap_or_else(|| panic!("README's URL table has no row for {name}"));
+    line.trim_matches('|')
+        .split('|')
+        .map(|c| c.trim().to_string())
+        .collect()
+}
+
+#[test]
+fn the_readme_url_table_agrees_with_the_schema() {
+    let readme = repo_file("README.md");
+    for p in Param::ALL {
+        let s = p.spec();
+        let row = url_row(&readme, s.name);
+        assert_eq!(
+            row[2],
+            format!("{} – {}", s.page.min, s.page.max),
+            "accepted range of {}",
+            s.name
+        );
+        assert_eq!(row[3], s.default.to_string(), "default of {}", s.name);
+    }
+    for flag in FLAGS {
+        url_row(&readme, flag);
+    }
+    let charts = url_row(&readme, "charts");
+    let names: Vec<&str> = ChartKind::ALL.iter().map(|c| c.name()).collect();
+    assert!(
+        charts[1].contains(&format!("`{}`", names.join(","))),
+        "{charts:?}"
+    );
+}
+
+#[test]
+fn the_test_grid_spans_the_page_ranges() {
+    let page = |p: Param| p.spec().page;
+    let (v0, k, th, g) = (
+        page(Param::V0),
+        page(Param::K),
+        page(Param::Theta0),
+        page(Param::G),
+    );
+    let lowest = v0.min * k.min.sqrt();
+    let highest = v0.max * k.max.sqrt();
+    let ratios = common::SPEED_RATIOS;
+    assert!(
+        ratios[0] <= lowest && *ratios.last().unwrap() >= highest,
+        "{lowest} .. {highest}"
+    );
+    assert_eq!(
+        (common::ANGLES[0], *common::ANGLES.last().unwrap()),
+        (th.min, th.max)
+    );
+    assert_eq!(
+        (common::GRAVITIES[0], *common::GRAVITIES.last().unwrap()),
+        (g.min, g.max)
+    );
+}
