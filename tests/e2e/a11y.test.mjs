@@ -1,15 +1,9 @@
 // Accessibility and themes: dark charts, contrast, focus, data table, reduced motion.
-import { after, before, test } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
-import { gotoReady, openPage, setup } from "./lib.mjs";
+import { useEnv, withPage } from "./lib.mjs";
 
-let env;
-before(async () => {
-  env = await setup();
-});
-after(async () => {
-  await env?.close();
-});
+const env = useEnv();
 
 /** Mean luminance (0–255) of each chart canvas. */
 const canvasLuma = (page) => page.$$eval("canvas[data-chart]", (cvs) => cvs.map((c) => {
@@ -23,27 +17,20 @@ const canvasLuma = (page) => page.$$eval("canvas[data-chart]", (cvs) => cvs.map(
   return Math.round(sum / n);
 }));
 
-test("dark theme: canvases are drawn dark, and follow a theme change without reload", async () => {
-  const s = await openPage(env, { colorScheme: "dark" });
-  try {
-    await gotoReady(env, s.page);
-    const dark = await canvasLuma(s.page);
-    for (const l of dark) assert.ok(l < 80, `dark canvas mean luminance ${l}`);
-    const bg = await s.page.evaluate(() => getComputedStyle(document.body).backgroundColor);
-    assert.equal(bg, "rgba(0, 0, 0, 0)"); // body transparent over the dark root
-    await s.page.emulateMedia({ colorScheme: "light" });
-    await s.page.waitForFunction(() => {
-      const c = document.querySelector("canvas[data-chart=trajectory]");
-      const d = c.getContext("2d").getImageData(2, 2, 1, 1).data;
-      return d[0] > 200 && d[1] > 200 && d[2] > 200;
-    }, null, { timeout: 3000 });
-    const light = await canvasLuma(s.page);
-    for (const l of light) assert.ok(l > 180, `light canvas mean luminance ${l}`);
-    s.assertClean();
-  } finally {
-    await s.close();
-  }
-});
+test("dark theme: canvases are drawn dark, and follow a theme change without reload", () => withPage(env, { context: { colorScheme: "dark" }, path: "" }, async ({ page }) => {
+  const dark = await canvasLuma(page);
+  for (const l of dark) assert.ok(l < 80, `dark canvas mean luminance ${l}`);
+  const bg = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
+  assert.equal(bg, "rgba(0, 0, 0, 0)"); // body transparent over the dark root
+  await page.emulateMedia({ colorScheme: "light" });
+  await page.waitForFunction(() => {
+    const c = document.querySelector("canvas[data-chart=trajectory]");
+    const d = c.getContext("2d").getImageData(2, 2, 1, 1).data;
+    return d[0] > 200 && d[1] > 200 && d[2] > 200;
+  }, null, { timeout: 3000 });
+  const light = await canvasLuma(page);
+  for (const l of light) assert.ok(l > 180, `light canvas mean luminance ${l}`);
+}));
 
 /** WCAG contrast of the computed colour of each sampled element against its nearest opaque background. */
 async function contrasts(page) {
@@ -84,90 +71,62 @@ async function contrasts(page) {
 }
 
 for (const scheme of ["light", "dark"]) {
-  test(`${scheme} theme: text contrast at least 4.5:1`, async () => {
-    const s = await openPage(env, { colorScheme: scheme });
-    try {
-      await gotoReady(env, s.page);
-      const c = await contrasts(s.page);
-      assert.ok(c.length >= 14, JSON.stringify(c));
-      for (const { sel, ratio } of c) assert.ok(ratio >= 4.5, `${sel}: ${ratio}:1`);
-      // field errors too
-      await s.page.fill("input[type=number][name=v0]", "-5");
-      const err = await s.page.$eval('[data-error="v0"]', (el) => [getComputedStyle(el).color, getComputedStyle(el).backgroundColor]);
-      assert.notEqual(err[0], err[1]);
-      s.assertClean();
-    } finally {
-      await s.close();
-    }
-  });
+  test(`${scheme} theme: text contrast at least 4.5:1`, () => withPage(env, { context: { colorScheme: scheme }, path: "" }, async ({ page }) => {
+    const c = await contrasts(page);
+    assert.ok(c.length >= 14, JSON.stringify(c));
+    for (const { sel, ratio } of c) assert.ok(ratio >= 4.5, `${sel}: ${ratio}:1`);
+    // field errors too
+    await page.fill("input[type=number][name=v0]", "-5");
+    const err = await page.$eval('[data-error="v0"]', (el) => [getComputedStyle(el).color, getComputedStyle(el).backgroundColor]);
+    assert.notEqual(err[0], err[1]);
+  }));
 }
 
-test("data table view: about 25 rows × 8 numeric columns from the RK4 trajectory, updated on change", async () => {
-  const s = await openPage(env);
-  try {
-    await gotoReady(env, s.page);
-    await s.page.click("[data-section=data] summary");
-    const table = s.page.locator("[data-section=data] table");
-    // points(25) picks about 25 of the RK4 samples (20..=26, as src/chart/scene.rs tests)
-    await s.page.waitForFunction(() => document.querySelectorAll("[data-points] tr").length >= 20);
-    const headers = await table.locator("thead th").allTextContents();
-    assert.equal(headers.length, 8);
-    assert.ok(headers.every((h) => h.includes(",")), `headers carry units: ${headers}`);
-    const rows = () => s.page.$$eval("[data-points] tr", (trs) => trs.map((tr) => Array.from(tr.cells).map((td) => td.textContent)));
-    const r1 = await rows();
-    assert.ok(r1.length >= 20 && r1.length <= 26, `${r1.length} rows`);
-    for (const row of r1) {
-      assert.equal(row.length, 8);
-      for (const c of row) assert.match(c, /^-?\d+(\.\d+)?$/, `cell ${c}`);
-    }
-    assert.deepEqual(r1[0].slice(0, 5), ["0.000", "0.000", "0.000", "120.0", "45.00"]);
-    await s.page.fill("input[type=number][name=v0]", "60");
-    await s.page.waitForFunction(() => document.querySelector("[data-points] tr td:nth-child(4)").textContent === "60.00");
-    assert.notDeepEqual(await rows(), r1);
-    assert.equal(await table.locator("caption").count(), 1);
-    s.assertClean();
-  } finally {
-    await s.close();
+test("data table view: about 25 rows × 8 numeric columns from the RK4 trajectory, updated on change", () => withPage(env, { path: "" }, async ({ page }) => {
+  await page.click("[data-section=data] summary");
+  const table = page.locator("[data-section=data] table");
+  // points(25) picks about 25 of the RK4 samples (20..=26, as src/chart/scene.rs tests)
+  await page.waitForFunction(() => document.querySelectorAll("[data-points] tr").length >= 20);
+  const headers = await table.locator("thead th").allTextContents();
+  assert.equal(headers.length, 8);
+  assert.ok(headers.every((h) => h.includes(",")), `headers carry units: ${headers}`);
+  const rows = () => page.$$eval("[data-points] tr", (trs) => trs.map((tr) => Array.from(tr.cells).map((td) => td.textContent)));
+  const r1 = await rows();
+  assert.ok(r1.length >= 20 && r1.length <= 26, `${r1.length} rows`);
+  for (const row of r1) {
+    assert.equal(row.length, 8);
+    for (const c of row) assert.match(c, /^-?\d+(\.\d+)?$/, `cell ${c}`);
   }
-});
+  assert.deepEqual(r1[0].slice(0, 5), ["0.000", "0.000", "0.000", "120.0", "45.00"]);
+  await page.fill("input[type=number][name=v0]", "60");
+  await page.waitForFunction(() => document.querySelector("[data-points] tr td:nth-child(4)").textContent === "60.00");
+  assert.notDeepEqual(await rows(), r1);
+  assert.equal(await table.locator("caption").count(), 1);
+}));
 
-test("screen-reader text: slider valuetext with units, debounced polite summary, chart descriptions follow changes", async () => {
-  const s = await openPage(env);
-  try {
-    await gotoReady(env, s.page);
-    const vt = await s.page.$$eval("[data-controls] input[type=range]", (els) => els.map((e) => e.getAttribute("aria-valuetext")));
-    assert.deepEqual(vt, ["120 metres per second", "45 degrees",
-      "0.000625 seconds squared per metre squared, terminal speed 40.0 metres per second", "9.81 metres per second squared"]);
-    const labels = await s.page.$$eval("[data-controls] input[type=number]", (els) => els.map((e) => e.labels[0].textContent.replace(/\s+/g, " ").trim()));
-    assert.deepEqual(labels, ["Launch speed V0 in m/s", "Launch angle θ0 in degrees", "Drag factor k in s²/m²", "Gravity g in m/s²"]);
-    await s.page.waitForFunction(() => document.querySelector("[data-live]").textContent.includes("293.9"));
-    // several quick changes -> one summary after they settle
-    await s.page.focus("[data-controls] input[type=range][name=v0]");
-    const texts = [];
-    await s.page.exposeFunction("noteLive", (t) => texts.push(t));
-    await s.page.evaluate(() => {
-      new MutationObserver(() => window.noteLive(document.querySelector("[data-live]").textContent))
-        .observe(document.querySelector("[data-live]"), { childList: true, characterData: true, subtree: true });
-    });
-    for (let i = 0; i < 6; i++) await s.page.keyboard.press("ArrowLeft");
-    await s.page.waitForTimeout(900);
-    assert.equal(texts.length, 1, `one announcement: ${JSON.stringify(texts)}`);
-    const desc = await s.page.textContent('[data-desc="trajectory"]');
-    assert.ok(desc.includes("V0 = 114 m/s"), desc);
-    s.assertClean();
-  } finally {
-    await s.close();
-  }
-});
+test("screen-reader text: slider valuetext with units, debounced polite summary, chart descriptions follow changes", () => withPage(env, { path: "" }, async ({ page }) => {
+  const vt = await page.$$eval("[data-controls] input[type=range]", (els) => els.map((e) => e.getAttribute("aria-valuetext")));
+  assert.deepEqual(vt, ["120 metres per second", "45 degrees",
+    "0.000625 seconds squared per metre squared, terminal speed 40.0 metres per second", "9.81 metres per second squared"]);
+  const labels = await page.$$eval("[data-controls] input[type=number]", (els) => els.map((e) => e.labels[0].textContent.replace(/\s+/g, " ").trim()));
+  assert.deepEqual(labels, ["Launch speed V0 in m/s", "Launch angle θ0 in degrees", "Drag factor k in s²/m²", "Gravity g in m/s²"]);
+  await page.waitForFunction(() => document.querySelector("[data-live]").textContent.includes("293.9"));
+  // several quick changes -> one summary after they settle
+  await page.focus("[data-controls] input[type=range][name=v0]");
+  const texts = [];
+  await page.exposeFunction("noteLive", (t) => texts.push(t));
+  await page.evaluate(() => {
+    new MutationObserver(() => window.noteLive(document.querySelector("[data-live]").textContent))
+      .observe(document.querySelector("[data-live]"), { childList: true, characterData: true, subtree: true });
+  });
+  for (let i = 0; i < 6; i++) await page.keyboard.press("ArrowLeft");
+  await page.waitForTimeout(900);
+  assert.equal(texts.length, 1, `one announcement: ${JSON.stringify(texts)}`);
+  const desc = await page.textContent('[data-desc="trajectory"]');
+  assert.ok(desc.includes("V0 = 114 m/s"), desc);
+}));
 
-test("reduced motion and forced colours load cleanly", async () => {
-  const s = await openPage(env, { reducedMotion: "reduce", forcedColors: "active" });
-  try {
-    await gotoReady(env, s.page);
-    const durations = await s.page.$$eval(".pw *", (els) => els.map((e) => parseFloat(getComputedStyle(e).transitionDuration)).filter((d) => d > 0.001));
-    assert.deepEqual(durations, []);
-    s.assertClean();
-  } finally {
-    await s.close();
-  }
-});
+test("reduced motion and forced colours load cleanly", () => withPage(env, { context: { reducedMotion: "reduce", forcedColors: "active" }, path: "" }, async ({ page }) => {
+  const durations = await page.$$eval(".pw *", (els) => els.map((e) => parseFloat(getComputedStyle(e).transitionDuration)).filter((d) => d > 0.001));
+  assert.deepEqual(durations, []);
+}));

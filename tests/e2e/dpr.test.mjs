@@ -1,15 +1,9 @@
 // Sharp canvases: backing store = round(CSS size × devicePixelRatio), kept up to date on resize.
-import { after, before, test } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
-import { canvasInfo, gotoReady, openPage, setup } from "./lib.mjs";
+import { canvasInfo, useEnv, withPage } from "./lib.mjs";
 
-let env;
-before(async () => {
-  env = await setup();
-});
-after(async () => {
-  await env?.close();
-});
+const env = useEnv();
 
 async function waitForBackingStores(page, dpr) {
   await page.waitForFunction((d) => Array.from(document.querySelectorAll("canvas[data-chart]")).every((c) => {
@@ -27,34 +21,20 @@ function assertBacking(info, dpr) {
   }
 }
 
-test("deviceScaleFactor 2: every canvas backing store is 2× its CSS size", async () => {
-  const s = await openPage(env, { deviceScaleFactor: 2 });
-  try {
-    await gotoReady(env, s.page);
-    await waitForBackingStores(s.page, 2);
-    assertBacking(await canvasInfo(s.page), 2);
-    s.assertClean();
-  } finally {
-    await s.close();
-  }
-});
+test("deviceScaleFactor 2: every canvas backing store is 2× its CSS size", () => withPage(env, { context: { deviceScaleFactor: 2 }, path: "" }, async ({ page }) => {
+  await waitForBackingStores(page, 2);
+  assertBacking(await canvasInfo(page), 2);
+}));
 
-test("resizing the viewport resizes the backing stores (360 px and back)", async () => {
-  const s = await openPage(env, { deviceScaleFactor: 1.5 });
-  try {
-    await gotoReady(env, s.page);
-    await waitForBackingStores(s.page, 1.5);
-    const wide = await canvasInfo(s.page);
-    await s.page.setViewportSize({ width: 360, height: 740 });
-    await waitForBackingStores(s.page, 1.5);
-    const narrow = await canvasInfo(s.page);
-    assertBacking(narrow, 1.5);
-    assert.notEqual(narrow[0].width, wide[0].width);
-    await s.page.setViewportSize({ width: 1280, height: 900 });
-    await waitForBackingStores(s.page, 1.5);
-    assertBacking(await canvasInfo(s.page), 1.5);
-    s.assertClean();
-  } finally {
-    await s.close();
-  }
-});
+test("resizing the viewport resizes the backing stores (360 px and back)", () => withPage(env, { context: { deviceScaleFactor: 1.5 }, path: "" }, async ({ page }) => {
+  await waitForBackingStores(page, 1.5);
+  const wide = await canvasInfo(page);
+  await page.setViewportSize({ width: 360, height: 740 });
+  await waitForBackingStores(page, 1.5);
+  const narrow = await canvasInfo(page);
+  assertBacking(narrow, 1.5);
+  assert.notEqual(narrow[0].width, wide[0].width);
+  await page.setViewportSize({ width: 1280, height: 900 });
+  await waitForBackingStores(page, 1.5);
+  assertBacking(await canvasInfo(page), 1.5);
+}));

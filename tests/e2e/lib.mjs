@@ -1,18 +1,11 @@
 // Shared helpers for the browser end-to-end tests.
 //
-// Environment:
-//   BASE_URL  served dist/, e.g. http://127.0.0.1:8123/  (cargo xtask serve --port 8123)
-//   DIST_DIR  if BASE_URL is unset, a folder to serve with a tiny built-in static
-//             server (default: <repo>/dist)
+// Environment (both set by `cargo xtask test`, which builds and serves dist/):
+//   BASE_URL  served dist/, e.g. http://127.0.0.1:8123/ (cargo xtask serve --port 8123). Required.
 //   CHROMIUM  Chromium binary (default /usr/bin/chromium). Never downloads a browser.
 import assert from "node:assert/strict";
-import { createServer } from "node:http";
-import { readFile, stat } from "node:fs/promises";
-import { extname, join, normalize, resolve, sep } from "node:path";
-import { fileURLToPath } from "node:url";
+import { after, before } from "node:test";
 import { chromium } from "playwright-core";
-
-const HERE = fileURLToPath(new URL(".", import.meta.url));
 
 export const CHROMIUM_ARGS = [
   "--headless=new",
@@ -30,63 +23,38 @@ export function launch() {
   });
 }
 
-const MIME = {
-  ".html": "text/html; charset=utf-8",
-  ".js": "text/javascript; charset=utf-8",
-  ".mjs": "text/javascript; charset=utf-8",
-  ".css": "text/css; charset=utf-8",
-  ".wasm": "application/wasm",
-  ".json": "application/json",
-  ".svg": "image/svg+xml",
-  ".png": "image/png",
-  ".ts": "text/plain; charset=utf-8",
-};
+const NO_BASE_URL = `BASE_URL is not set: tests/e2e runs against a served dist/. Run the suite with
+  cargo xtask test
+or serve dist/ yourself and point BASE_URL at it (from the repository root):
+  cargo xtask serve --port 8123 &
+  BASE_URL=http://127.0.0.1:8123/ node --test --test-concurrency=1 tests/e2e/*.test.mjs
+(the scripts likewise, e.g. BASE_URL=http://127.0.0.1:8123/ node tests/e2e/screenshots.mjs)`;
 
-/** Minimal static file server on 127.0.0.1 (random port). Resolves to {url, close}. */
-export async function serveDir(dir) {
-  const root = resolve(dir);
-  await stat(join(root, "index.html")); // fail early with ENOENT if there is no build
-  const server = createServer(async (req, res) => {
-    try {
-      const path = decodeURIComponent(new URL(req.url, "http://x").pathname);
-      let file = normalize(join(root, path));
-      if (file !== root && !file.startsWith(root + sep)) throw new Error("outside root");
-      if ((await stat(file)).isDirectory()) file = join(file, "index.html");
-      const body = await readFile(file);
-      res.writeHead(200, { "content-type": MIME[extname(file)] || "application/octet-stream", "cache-control": "no-store" });
-      res.end(body);
-    } catch {
-      res.writeHead(404, { "content-type": "text/plain" });
-      res.end("not found");
-    }
-  });
-  await new Promise((ok) => server.listen(0, "127.0.0.1", ok));
-  const { port } = server.address();
-  return { url: `http://127.0.0.1:${port}/`, close: () => new Promise((ok) => server.close(ok)) };
+/**
+ * Launch a browser for one test file (or script), against the dist/ served at BASE_URL.
+ * Returns {browser, baseUrl, close}. Throws at once if BASE_URL is unset.
+ */
+export async function setup() {
+  let baseUrl = process.env.BASE_URL;
+  if (!baseUrl) throw new Error(NO_BASE_URL);
+  if (!baseUrl.endsWith("/")) baseUrl += "/";
+  const browser = await launch();
+  return { browser, baseUrl, close: () => browser.close() };
 }
 
 /**
- * Set up a browser (and, without BASE_URL, a static server) for one test file.
- * Returns {browser, baseUrl, close}.
+ * The environment of one test file: setup() in a before() hook, close in after().
+ * Returns an object that is filled in ({browser, baseUrl, close}) before the first test runs.
  */
-export async function setup() {
-  let server = null;
-  let baseUrl = process.env.BASE_URL;
-  if (!baseUrl) {
-    const dir = process.env.DIST_DIR || join(HERE, "..", "..", "dist");
-    server = await serveDir(dir);
-    baseUrl = server.url;
-  }
-  if (!baseUrl.endsWith("/")) baseUrl += "/";
-  const browser = await launch();
-  return {
-    browser,
-    baseUrl,
-    async close() {
-      await browser.close();
-      if (server) await server.close();
-    },
-  };
+export function useEnv() {
+  const env = {};
+  before(async () => {
+    Object.assign(env, await setup());
+  });
+  after(async () => {
+    await env.close?.();
+  });
+  return env;
 }
 
 /**
@@ -134,6 +102,29 @@ export async function openPage(env, options = {}) {
 export async function gotoReady(env, page, path = "") {
   await page.goto(new URL(path, env.baseUrl).href);
   await page.waitForSelector('html[data-app="ready"]', { timeout: 20000 });
+}
+
+/**
+ * Run `fn(s)` on a fresh page, s = openPage(env, options.context) = {context, page, problems}.
+ * Options:
+ *   context  options for browser.newContext() (viewport, colorScheme, deviceScaleFactor, …)
+ *   before   async (s) => …, run before navigating (page.route() stubs, init scripts, permissions)
+ *   path     if given (even ""), gotoReady(env, page, path) before fn; omit it to navigate in fn
+ *   clean    false to skip s.assertClean() after fn (tests that expect errors check s.problems)
+ * The context is always closed.
+ */
+export async function withPage(env, options, fn) {
+  const { context, before: prepare, path, clean = true } = options;
+  const s = await openPage(env, context);
+  try {
+    if (prepare) await prepare(s);
+    if (path !== undefined) await gotoReady(env, s.page, path);
+    const result = await fn(s);
+    if (clean) s.assertClean();
+    return result;
+  } finally {
+    await s.close();
+  }
 }
 
 export const readout = (page, key) => page.locator(`[data-readout="${key}"]`).first().textContent();

@@ -1,148 +1,121 @@
 // JS API: two widgets on one page via mount() (www/examples/two-widgets.html) stay independent.
-import { after, before, test } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
-import { gotoReady, openPage, setup } from "./lib.mjs";
+import { useEnv, withPage } from "./lib.mjs";
 
-let env;
-before(async () => {
-  env = await setup();
-});
-after(async () => {
-  await env?.close();
-});
+const env = useEnv();
 
 const PAGE = "examples/two-widgets.html";
 const readouts = (page, which) => page.$$eval(`[data-example=${which}] [data-readout]`, (els) => els.map((e) => e.textContent).join("|"));
 
-test("two widgets: own charts, unique ids, labels that resolve inside each widget", async () => {
-  const s = await openPage(env);
-  try {
-    await gotoReady(env, s.page, PAGE);
-    const info = await s.page.evaluate(() => {
-      const ids = Array.from(document.querySelectorAll("[id]")).map((e) => e.id);
-      const dup = ids.filter((id, i) => ids.indexOf(id) !== i);
-      const refs = [];
-      for (const el of document.querySelectorAll("[aria-describedby], [aria-labelledby], label[for]")) {
-        const list = [el.getAttribute("aria-describedby"), el.getAttribute("aria-labelledby"), el.getAttribute("for")].filter(Boolean).join(" ").split(/\s+/);
-        for (const id of list) {
-          const target = document.getElementById(id);
-          const root = el.closest(".pw");
-          refs.push({ id, ok: Boolean(target) && (!root || root.contains(target)) });
-        }
+test("two widgets: own charts, unique ids, labels that resolve inside each widget", () => withPage(env, { path: PAGE }, async ({ page }) => {
+  const info = await page.evaluate(() => {
+    const ids = Array.from(document.querySelectorAll("[id]")).map((e) => e.id);
+    const dup = ids.filter((id, i) => ids.indexOf(id) !== i);
+    const refs = [];
+    for (const el of document.querySelectorAll("[aria-describedby], [aria-labelledby], label[for]")) {
+      const list = [el.getAttribute("aria-describedby"), el.getAttribute("aria-labelledby"), el.getAttribute("for")].filter(Boolean).join(" ").split(/\s+/);
+      for (const id of list) {
+        const target = document.getElementById(id);
+        const root = el.closest(".pw");
+        refs.push({ id, ok: Boolean(target) && (!root || root.contains(target)) });
       }
-      const charts = (w) => Array.from(document.querySelectorAll(`[data-example=${w}] canvas[data-chart]`)).map((c) => c.dataset.chart);
-      return { dup, bad: refs.filter((r) => !r.ok).map((r) => r.id), nrefs: refs.length, a: charts("a"), b: charts("b") };
-    });
-    assert.deepEqual(info.dup, [], "duplicate ids");
-    assert.deepEqual(info.bad, [], "dangling or cross-widget id references");
-    assert.ok(info.nrefs >= 40, `${info.nrefs} references checked`);
-    assert.deepEqual(info.a, ["trajectory", "angle"]);
-    assert.deepEqual(info.b, ["trajectory", "sweep"]);
-    assert.equal(await s.page.inputValue("[data-example=a] input[type=number][name=k]"), "0.000625");
-    assert.equal(await s.page.inputValue("[data-example=b] input[type=number][name=k]"), "0.022");
-    assert.ok((await s.page.textContent('[data-example=a] [data-readout="asymptote.analytic"]')).includes("293.9"));
-    s.assertClean();
-  } finally {
-    await s.close();
-  }
-});
+    }
+    const charts = (w) => Array.from(document.querySelectorAll(`[data-example=${w}] canvas[data-chart]`)).map((c) => c.dataset.chart);
+    return { dup, bad: refs.filter((r) => !r.ok).map((r) => r.id), nrefs: refs.length, a: charts("a"), b: charts("b") };
+  });
+  assert.deepEqual(info.dup, [], "duplicate ids");
+  assert.deepEqual(info.bad, [], "dangling or cross-widget id references");
+  assert.ok(info.nrefs >= 40, `${info.nrefs} references checked`);
+  assert.deepEqual(info.a, ["trajectory", "angle"]);
+  assert.deepEqual(info.b, ["trajectory", "sweep"]);
+  assert.equal(await page.inputValue("[data-example=a] input[type=number][name=k]"), "0.000625");
+  assert.equal(await page.inputValue("[data-example=b] input[type=number][name=k]"), "0.022");
+  assert.ok((await page.textContent('[data-example=a] [data-readout="asymptote.analytic"]')).includes("293.9"));
+}));
 
-test("changing one widget (keyboard, field, preset) leaves the other alone", async () => {
-  const s = await openPage(env);
-  try {
-    await gotoReady(env, s.page, PAGE);
-    const b0 = await readouts(s.page, "b");
-    const a0 = await readouts(s.page, "a");
-    const bPixels = () => s.page.$eval("[data-example=b] canvas[data-chart=trajectory]", (c) => c.toDataURL());
-    const bImg = await bPixels();
-    await s.page.focus("[data-example=a] input[type=range][name=theta0]");
-    for (let i = 0; i < 5; i++) await s.page.keyboard.press("ArrowRight");
-    await s.page.fill("[data-example=a] input[type=number][name=v0]", "90");
-    await s.page.click('[data-example=a] [data-gravity="moon"]');
-    await s.page.waitForFunction((a) => Array.from(document.querySelectorAll("[data-example=a] [data-readout]")).map((e) => e.textContent).join("|") !== a, a0);
-    await s.page.waitForTimeout(100);
-    assert.equal(await readouts(s.page, "b"), b0, "B's readouts unchanged");
-    assert.equal(await bPixels(), bImg, "B's chart unchanged");
-    assert.equal(await s.page.inputValue("[data-example=b] input[type=number][name=v0]"), "117");
-    assert.equal(await s.page.inputValue("[data-example=b] input[type=number][name=g]"), "9.81");
-    // a bad value in B shows B's alert only
-    await s.page.fill("[data-example=b] input[type=number][name=g]", "-5");
-    assert.equal(await s.page.locator('[data-example=b] [data-error="g"]').isVisible(), true);
-    assert.equal(await s.page.locator('[data-example=a] [data-error="g"]').isVisible(), false);
-    // probes are independent too
-    const pa = await s.page.textContent('[data-example=a] [data-probe="x"]');
-    await s.page.focus("[data-example=b] input[type=range][name=probe]");
-    await s.page.keyboard.press("End");
-    assert.equal(await s.page.textContent('[data-example=a] [data-probe="x"]'), pa);
-    s.assertClean();
-  } finally {
-    await s.close();
-  }
-});
+test("changing one widget (keyboard, field, preset) leaves the other alone", () => withPage(env, { path: PAGE }, async ({ page }) => {
+  const b0 = await readouts(page, "b");
+  const a0 = await readouts(page, "a");
+  const bPixels = () => page.$eval("[data-example=b] canvas[data-chart=trajectory]", (c) => c.toDataURL());
+  const bImg = await bPixels();
+  await page.focus("[data-example=a] input[type=range][name=theta0]");
+  for (let i = 0; i < 5; i++) await page.keyboard.press("ArrowRight");
+  await page.fill("[data-example=a] input[type=number][name=v0]", "90");
+  await page.click('[data-example=a] [data-gravity="moon"]');
+  await page.waitForFunction((a) => Array.from(document.querySelectorAll("[data-example=a] [data-readout]")).map((e) => e.textContent).join("|") !== a, a0);
+  await page.waitForTimeout(100);
+  assert.equal(await readouts(page, "b"), b0, "B's readouts unchanged");
+  assert.equal(await bPixels(), bImg, "B's chart unchanged");
+  assert.equal(await page.inputValue("[data-example=b] input[type=number][name=v0]"), "117");
+  assert.equal(await page.inputValue("[data-example=b] input[type=number][name=g]"), "9.81");
+  // a bad value in B shows B's alert only
+  await page.fill("[data-example=b] input[type=number][name=g]", "-5");
+  assert.equal(await page.locator('[data-example=b] [data-error="g"]').isVisible(), true);
+  assert.equal(await page.locator('[data-example=a] [data-error="g"]').isVisible(), false);
+  // probes are independent too
+  const pa = await page.textContent('[data-example=a] [data-probe="x"]');
+  await page.focus("[data-example=b] input[type=range][name=probe]");
+  await page.keyboard.press("End");
+  assert.equal(await page.textContent('[data-example=a] [data-probe="x"]'), pa);
+}));
 
-test("handle API: get(), set() validates and redraws, destroy() cleans up", async () => {
-  const s = await openPage(env);
-  try {
-    await gotoReady(env, s.page, PAGE);
-    const r = await s.page.evaluate(async () => {
-      const { a, b } = window.widgets;
-      const out = { getA: a.get(), getB: b.get() };
-      a.set({ theta0: 60, compare: true });
-      await new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
-      out.afterSet = a.get();
-      out.field = document.querySelector("[data-example=a] input[type=number][name=theta0]").value;
-      out.bAfter = b.get();
-      const errors = [];
-      for (const bad of [{ v0: -5 }, { k: 1e9 }, { g: NaN }, { theta0: "45" }, { speed: 3 }, { vacuum: "yes" }]) {
-        try {
-          a.set(bad);
-          errors.push(null);
-        } catch (e) {
-          errors.push(e.message);
-        }
-      }
-      out.errors = errors;
-      out.afterBad = a.get();
-      const { mount } = await import("../widget.js");
-      const el = document.createElement("div");
-      document.body.append(el);
-      const c = mount(el, { v0: 50, charts: ["sweep"] });
-      out.cReady = await c.ready;
-      out.cCharts = Array.from(el.querySelectorAll("canvas")).map((x) => x.dataset.chart);
-      let changes = 0;
-      el.addEventListener("projectile-change", () => changes++);
-      c.set({ v0: 60 });
-      await new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
-      out.changes = changes;
-      c.destroy();
-      out.afterDestroy = el.childElementCount;
+test("handle API: get(), set() validates and redraws, destroy() cleans up", () => withPage(env, { path: PAGE }, async ({ page }) => {
+  const r = await page.evaluate(async () => {
+    const { a, b } = window.widgets;
+    const out = { getA: a.get(), getB: b.get() };
+    a.set({ theta0: 60, compare: true });
+    await new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
+    out.afterSet = a.get();
+    out.field = document.querySelector("[data-example=a] input[type=number][name=theta0]").value;
+    out.bAfter = b.get();
+    const errors = [];
+    for (const bad of [{ v0: -5 }, { k: 1e9 }, { g: NaN }, { theta0: "45" }, { speed: 3 }, { vacuum: "yes" }]) {
       try {
-        mount(document.createElement("div"), { charts: ["pie"] });
+        a.set(bad);
+        errors.push(null);
       } catch (e) {
-        out.badCharts = e.message;
+        errors.push(e.message);
       }
-      return out;
-    });
-    assert.deepEqual(r.getA, { v0: 120, theta0: 45, k: 0.000625, g: 9.81, vacuum: false, compare: false });
-    assert.equal(r.getB.k, 0.022);
-    assert.equal(r.afterSet.theta0, 60);
-    assert.equal(r.afterSet.compare, true);
-    assert.equal(r.field, "60");
-    assert.deepEqual(r.bAfter, r.getB);
-    assert.match(r.errors[0], /^v0 /);
-    assert.match(r.errors[1], /^k /);
-    assert.match(r.errors[2], /^g /);
-    assert.match(r.errors[3], /^theta0 /);
-    assert.match(r.errors[4], /speed/);
-    assert.match(r.errors[5], /vacuum/);
-    assert.deepEqual(r.afterBad, r.afterSet, "state kept after bad set()");
-    assert.equal(r.cReady, true);
-    assert.deepEqual(r.cCharts, ["sweep"]);
-    assert.equal(r.changes, 1);
-    assert.equal(r.afterDestroy, 0);
-    assert.match(r.badCharts, /pie/);
-    s.assertClean();
-  } finally {
-    await s.close();
-  }
-});
+    }
+    out.errors = errors;
+    out.afterBad = a.get();
+    const { mount } = await import("../widget.js");
+    const el = document.createElement("div");
+    document.body.append(el);
+    const c = mount(el, { v0: 50, charts: ["sweep"] });
+    out.cReady = await c.ready;
+    out.cCharts = Array.from(el.querySelectorAll("canvas")).map((x) => x.dataset.chart);
+    let changes = 0;
+    el.addEventListener("projectile-change", () => changes++);
+    c.set({ v0: 60 });
+    await new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
+    out.changes = changes;
+    c.destroy();
+    out.afterDestroy = el.childElementCount;
+    try {
+      mount(document.createElement("div"), { charts: ["pie"] });
+    } catch (e) {
+      out.badCharts = e.message;
+    }
+    return out;
+  });
+  assert.deepEqual(r.getA, { v0: 120, theta0: 45, k: 0.000625, g: 9.81, vacuum: false, compare: false });
+  assert.equal(r.getB.k, 0.022);
+  assert.equal(r.afterSet.theta0, 60);
+  assert.equal(r.afterSet.compare, true);
+  assert.equal(r.field, "60");
+  assert.deepEqual(r.bAfter, r.getB);
+  assert.match(r.errors[0], /^v0 /);
+  assert.match(r.errors[1], /^k /);
+  assert.match(r.errors[2], /^g /);
+  assert.match(r.errors[3], /^theta0 /);
+  assert.match(r.errors[4], /speed/);
+  assert.match(r.errors[5], /vacuum/);
+  assert.deepEqual(r.afterBad, r.afterSet, "state kept after bad set()");
+  assert.equal(r.cReady, true);
+  assert.deepEqual(r.cCharts, ["sweep"]);
+  assert.equal(r.changes, 1);
+  assert.equal(r.afterDestroy, 0);
+  assert.match(r.badCharts, /pie/);
+}));

@@ -1,7 +1,8 @@
-// Where the first render's time goes (not a test): `node tests/e2e/profile-load.mjs`
-// with BASE_URL set, or DIST_DIR (default dist/). Records a Chromium trace of
-// one page load at devicePixelRatio 2 and sums the main thread's top-level
-// events by name, up to the moment the readouts are filled.
+// Where the first render's time goes (not a test), against a served dist/:
+//   cargo xtask serve --port 8123 &
+//   BASE_URL=http://127.0.0.1:8123/ node tests/e2e/profile-load.mjs
+// Records a Chromium trace of one page load at devicePixelRatio 2 and sums the
+// main thread's top-level events by name, up to the moment the readouts are filled.
 import { setup } from "./lib.mjs";
 
 const env = await setup();

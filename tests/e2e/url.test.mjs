@@ -1,141 +1,101 @@
 // URL state: query parameters set the initial state, hostile values are ignored, the URL follows the state.
-import { after, before, test } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
-import { gotoReady, openPage, queryOf, readout, setup } from "./lib.mjs";
+import { queryOf, readout, useEnv, withPage } from "./lib.mjs";
 
-let env;
-before(async () => {
-  env = await setup();
-});
-after(async () => {
-  await env?.close();
-});
+const env = useEnv();
 
-test("?v0=55&theta0=30&k=0.000625 sets the fields and sliders", async () => {
-  const s = await openPage(env);
-  try {
-    await gotoReady(env, s.page, "?v0=55&theta0=30&k=0.000625");
-    assert.equal(await s.page.inputValue("input[type=number][name=v0]"), "55");
-    assert.equal(await s.page.inputValue("input[type=number][name=theta0]"), "30");
-    assert.equal(await s.page.inputValue("input[type=number][name=k]"), "0.000625");
-    assert.equal(await s.page.inputValue("input[type=number][name=g]"), "9.81");
-    assert.equal(await s.page.inputValue("input[type=range][name=v0]"), "55");
-    assert.equal(await s.page.inputValue("input[type=range][name=theta0]"), "30");
-    // `cargo run --example solve -- 55 30 0.000625 9.81`: x_as 225.5 by (11), 225.6 by RK4 and exact.
-    assert.equal(await readout(s.page, "asymptote.analytic"), "225.5");
-    assert.equal(await readout(s.page, "asymptote.numeric"), "225.6");
-    assert.equal(await readout(s.page, "asymptote.exact"), "225.6");
-    assert.equal(await s.page.locator("#app-alert").isVisible(), false, "no alert for valid parameters");
-    s.assertClean();
-  } finally {
-    await s.close();
+test("?v0=55&theta0=30&k=0.000625 sets the fields and sliders", () => withPage(env, { path: "?v0=55&theta0=30&k=0.000625" }, async ({ page }) => {
+  assert.equal(await page.inputValue("input[type=number][name=v0]"), "55");
+  assert.equal(await page.inputValue("input[type=number][name=theta0]"), "30");
+  assert.equal(await page.inputValue("input[type=number][name=k]"), "0.000625");
+  assert.equal(await page.inputValue("input[type=number][name=g]"), "9.81");
+  assert.equal(await page.inputValue("input[type=range][name=v0]"), "55");
+  assert.equal(await page.inputValue("input[type=range][name=theta0]"), "30");
+  // `cargo run --example solve -- 55 30 0.000625 9.81`: x_as 225.5 by (11), 225.6 by RK4 and exact.
+  assert.equal(await readout(page, "asymptote.analytic"), "225.5");
+  assert.equal(await readout(page, "asymptote.numeric"), "225.6");
+  assert.equal(await readout(page, "asymptote.exact"), "225.6");
+  assert.equal(await page.locator("#app-alert").isVisible(), false, "no alert for valid parameters");
+}));
+
+test("vacuum, compare and embed flags are read from the URL", () => withPage(env, { path: "?vacuum=1&compare=true&embed=1&g=1.62" }, async ({ page }) => {
+  assert.equal(await page.isChecked("input[type=checkbox][name=vacuum]"), true);
+  assert.equal(await page.isChecked("input[type=checkbox][name=compare]"), true);
+  assert.equal(await page.locator("h1").isVisible(), false, "embed hides the header");
+  assert.equal(await page.getAttribute('[data-gravity="moon"]', "aria-pressed"), "true");
+}));
+
+const HOSTILE = "?" + new URLSearchParams({
+  theta0: "<img src=x onerror=alert(1)>",
+  k: "1e9",
+  g: "NaN",
+  v0: "\"><script>alert(2)</script>",
+  vacuum: "<b>1</b>",
+  view: "\"><script>alert(1)</script>",
+  "<img src=x onerror=alert(3)>": "1",
+}).toString() + "&charts=%3Csvg%20onload%3Dalert(4)%3E";
+
+test("hostile URL parameters: no dialog, no injected element, alert lists them, defaults used", () => withPage(env, { path: HOSTILE }, async ({ page, problems }) => {
+  await page.waitForTimeout(300);
+  const injected = await page.evaluate(() => ({
+    img: document.querySelectorAll("img").length,
+    scripts: Array.from(document.scripts).filter((sc) => !sc.src).length,
+    bold: document.querySelectorAll("main b").length,
+    // payloads may appear as escaped text in the alert, never as markup
+    bodyHtmlHasPayload: /<(img|script|svg|b)[\s>]/i.test(document.body.innerHTML),
+    handlers: Array.from(document.querySelectorAll("*")).filter((e) => Array.from(e.attributes).some((a) => /^on/i.test(a.name))).length,
+  }));
+  assert.deepEqual(injected, { img: 0, scripts: 0, bold: 0, bodyHtmlHasPayload: false, handlers: 0 });
+  const alert = page.locator('#app-alert[role="alert"]');
+  assert.equal(await alert.isVisible(), true);
+  const text = await alert.textContent();
+  for (const name of ["theta0", "k", "g", "v0", "vacuum", "view", "charts"]) assert.ok(text.includes(name), `alert names ${name}: ${text}`);
+  // the alert shows hostile names as text only
+  assert.ok(text.includes("<img src=x onerror=alert(3)>: unknown parameter"), text);
+  assert.equal(await page.locator("svg, iframe, object, embed").count(), 0);
+  const body = await page.innerText("body");
+  assert.ok(!/NaN|Infinity|undefined/.test(body.replace("g: not a number", "")), "no NaN/Infinity/undefined shown");
+  for (const [name, value] of Object.entries({ v0: "120", theta0: "45", k: "0.000625", g: "9.81" })) {
+    assert.equal(await page.inputValue(`input[type=number][name=${name}]`), value, name);
   }
-});
+  assert.ok((await readout(page, "asymptote.analytic")).includes("293.9"));
+  // the address bar is cleaned to the state actually used
+  await page.waitForFunction(() => !location.search.includes("img") && !location.search.includes("NaN") && !location.search.includes("view"));
+  const q = await queryOf(page);
+  assert.equal(q.theta0, "45");
+  assert.equal(q.k, "0.000625");
+  assert.equal(q.g, "9.81");
+  assert.deepEqual(Object.keys(q).sort(), ["g", "k", "theta0", "v0"], "only known parameters stay in the address bar");
+  // all four charts drawn with the defaults
+  assert.equal(await page.locator("canvas[data-chart]").count(), 4);
+  // dismiss works from the keyboard
+  await alert.getByRole("button", { name: "Dismiss" }).focus();
+  await page.keyboard.press("Enter");
+  assert.equal(await alert.isVisible(), false);
+  assert.deepEqual(problems.dialogs, []);
+}));
 
-test("vacuum, compare and embed flags are read from the URL", async () => {
-  const s = await openPage(env);
-  try {
-    await gotoReady(env, s.page, "?vacuum=1&compare=true&embed=1&g=1.62");
-    assert.equal(await s.page.isChecked("input[type=checkbox][name=vacuum]"), true);
-    assert.equal(await s.page.isChecked("input[type=checkbox][name=compare]"), true);
-    assert.equal(await s.page.locator("h1").isVisible(), false, "embed hides the header");
-    assert.equal(await s.page.getAttribute('[data-gravity="moon"]', "aria-pressed"), "true");
-    s.assertClean();
-  } finally {
-    await s.close();
-  }
-});
+test("out-of-domain values fall back individually", () => withPage(env, { path: "?v0=0&theta0=90&k=-1&g=1e400&vacuum=1" }, async ({ page }) => {
+  const text = await page.locator("#app-alert").textContent();
+  for (const name of ["v0", "theta0", "k", "g"]) assert.ok(text.includes(name), text);
+  assert.ok(!text.includes("vacuum"), "valid flag not listed");
+  assert.equal(await page.isChecked("input[type=checkbox][name=vacuum]"), true);
+  assert.equal(await page.inputValue("input[type=number][name=v0]"), "120");
+}));
 
-test("hostile URL parameters: no dialog, no injected element, alert lists them, defaults used", async () => {
-  const s = await openPage(env);
-  try {
-    const hostile = "?" + new URLSearchParams({
-      theta0: "<img src=x onerror=alert(1)>",
-      k: "1e9",
-      g: "NaN",
-      v0: "\"><script>alert(2)</script>",
-      vacuum: "<b>1</b>",
-      view: "\"><script>alert(1)</script>",
-      "<img src=x onerror=alert(3)>": "1",
-    }).toString() + "&charts=%3Csvg%20onload%3Dalert(4)%3E";
-    await gotoReady(env, s.page, hostile);
-    await s.page.waitForTimeout(300);
-    const injected = await s.page.evaluate(() => ({
-      img: document.querySelectorAll("img").length,
-      scripts: Array.from(document.scripts).filter((sc) => !sc.src).length,
-      bold: document.querySelectorAll("main b").length,
-      // payloads may appear as escaped text in the alert, never as markup
-      bodyHtmlHasPayload: /<(img|script|svg|b)[\s>]/i.test(document.body.innerHTML),
-      handlers: Array.from(document.querySelectorAll("*")).filter((e) => Array.from(e.attributes).some((a) => /^on/i.test(a.name))).length,
-    }));
-    assert.deepEqual(injected, { img: 0, scripts: 0, bold: 0, bodyHtmlHasPayload: false, handlers: 0 });
-    const alert = s.page.locator('#app-alert[role="alert"]');
-    assert.equal(await alert.isVisible(), true);
-    const text = await alert.textContent();
-    for (const name of ["theta0", "k", "g", "v0", "vacuum", "view", "charts"]) assert.ok(text.includes(name), `alert names ${name}: ${text}`);
-    // the alert shows hostile names as text only
-    assert.ok(text.includes("<img src=x onerror=alert(3)>: unknown parameter"), text);
-    assert.equal(await s.page.locator("svg, iframe, object, embed").count(), 0);
-    const body = await s.page.innerText("body");
-    assert.ok(!/NaN|Infinity|undefined/.test(body.replace("g: not a number", "")), "no NaN/Infinity/undefined shown");
-    for (const [name, value] of Object.entries({ v0: "120", theta0: "45", k: "0.000625", g: "9.81" })) {
-      assert.equal(await s.page.inputValue(`input[type=number][name=${name}]`), value, name);
-    }
-    assert.ok((await readout(s.page, "asymptote.analytic")).includes("293.9"));
-    // the address bar is cleaned to the state actually used
-    await s.page.waitForFunction(() => !location.search.includes("img") && !location.search.includes("NaN") && !location.search.includes("view"));
-    const q = await queryOf(s.page);
-    assert.equal(q.theta0, "45");
-    assert.equal(q.k, "0.000625");
-    assert.equal(q.g, "9.81");
-    assert.deepEqual(Object.keys(q).sort(), ["g", "k", "theta0", "v0"], "only known parameters stay in the address bar");
-    // all four charts drawn with the defaults
-    assert.equal(await s.page.locator("canvas[data-chart]").count(), 4);
-    // dismiss works from the keyboard
-    await alert.getByRole("button", { name: "Dismiss" }).focus();
-    await s.page.keyboard.press("Enter");
-    assert.equal(await alert.isVisible(), false);
-    assert.deepEqual(s.problems.dialogs, []);
-    s.assertClean();
-  } finally {
-    await s.close();
-  }
-});
-
-test("out-of-domain values fall back individually", async () => {
-  const s = await openPage(env);
-  try {
-    await gotoReady(env, s.page, "?v0=0&theta0=90&k=-1&g=1e400&vacuum=1");
-    const text = await s.page.locator("#app-alert").textContent();
-    for (const name of ["v0", "theta0", "k", "g"]) assert.ok(text.includes(name), text);
-    assert.ok(!text.includes("vacuum"), "valid flag not listed");
-    assert.equal(await s.page.isChecked("input[type=checkbox][name=vacuum]"), true);
-    assert.equal(await s.page.inputValue("input[type=number][name=v0]"), "120");
-    s.assertClean();
-  } finally {
-    await s.close();
-  }
-});
-
-test("URL follows the state via replaceState", async () => {
-  const s = await openPage(env);
-  try {
-    await gotoReady(env, s.page, "?v0=55");
-    const before = await s.page.evaluate(() => history.length);
-    await s.page.click('[data-preset="tennis"]');
-    await s.page.check("input[type=checkbox][name=compare]");
-    await s.page.waitForFunction(() => new URLSearchParams(location.search).get("compare") === "1");
-    const q = await queryOf(s.page);
-    assert.equal(q.v0, "70");
-    assert.equal(q.k, "0.002");
-    assert.equal(await s.page.evaluate(() => history.length), before, "no new history entries");
-    // reloading reproduces the state
-    await s.page.reload();
-    await s.page.waitForSelector('html[data-app="ready"]');
-    assert.equal(await s.page.inputValue("input[type=number][name=v0]"), "70");
-    assert.equal(await s.page.isChecked("input[type=checkbox][name=compare]"), true);
-    s.assertClean();
-  } finally {
-    await s.close();
-  }
-});
+test("URL follows the state via replaceState", () => withPage(env, { path: "?v0=55" }, async ({ page }) => {
+  const before = await page.evaluate(() => history.length);
+  await page.click('[data-preset="tennis"]');
+  await page.check("input[type=checkbox][name=compare]");
+  await page.waitForFunction(() => new URLSearchParams(location.search).get("compare") === "1");
+  const q = await queryOf(page);
+  assert.equal(q.v0, "70");
+  assert.equal(q.k, "0.002");
+  assert.equal(await page.evaluate(() => history.length), before, "no new history entries");
+  // reloading reproduces the state
+  await page.reload();
+  await page.waitForSelector('html[data-app="ready"]');
+  assert.equal(await page.inputValue("input[type=number][name=v0]"), "70");
+  assert.equal(await page.isChecked("input[type=checkbox][name=compare]"), true);
+}));
