@@ -19,7 +19,7 @@
 //! Adding a parameter: a [`Param`] variant, its [`Spec`] in [`SPECS`], its
 //! label in the text catalog, and the physics that uses it (ARCHITECTURE.md).
 
-use serde::ser::{Serialize, SerializeMap, Serializer};
+use serde::ser::{Serialize, SerializeStruct, Serializer};
 use std::fmt;
 use std::ops::{Index, IndexMut};
 
@@ -255,13 +255,15 @@ impl IndexMut<Param> for Values {
     }
 }
 
+/// As a struct, not a map: serde-wasm-bindgen turns maps into JS `Map`s, and
+/// `solve().params` is a plain object.
 impl Serialize for Values {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut map = s.serialize_map(Some(Param::COUNT))?;
+        let mut st = s.serialize_struct("Values", Param::COUNT)?;
         for (p, v) in self.iter() {
-            map.serialize_entry(p.name(), &v)?;
+            st.serialize_field(p.name(), &v)?;
         }
-        map.end()
+        st.end()
     }
 }
 

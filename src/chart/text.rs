@@ -11,6 +11,7 @@
 //! is drawn as the key, so a gap is visible rather than silent, and
 //! `tests/catalog` checks that every key in [`KEYS`] is present.
 
+#[cfg(not(target_arch = "wasm32"))]
 use std::collections::HashMap;
 
 /// Every catalog key the charts use.
@@ -43,37 +44,70 @@ pub const KEYS: &[&str] = &[
     "chart.sweep.marker",
 ];
 
-/// A catalog of chart words.
+/// A catalog of chart words: the text of each key of [`KEYS`] it has. (A
+/// short list searched in order: no hash map, which would add 10 KB of wasm.)
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Text {
-    entries: HashMap<String, String>,
+    entries: Vec<(&'static str, String)>,
 }
 
 impl Text {
-    /// A catalog from `(key, text)` pairs.
-    pub fn new(entries: HashMap<String, String>) -> Self {
-        Text { entries }
+    /// A catalog from a lookup of each key of [`KEYS`].
+    pub fn from_lookup(mut lookup: impl FnMut(&str) -> Option<String>) -> Self {
+        Text {
+            entries: KEYS
+                .iter()
+                .filter_map(|&k| lookup(k).map(|v| (k, v)))
+                .collect(),
+        }
+    }
+
+    fn entry(&self, key: &str) -> Option<&str> {
+        self.entries
+            .iter()
+            .find(|(k, _)| *k == key)
+            .map(|(_, v)| v.as_str())
     }
 
     /// The text of `key`, or the key itself if the catalog lacks it.
     pub fn get<'a>(&'a self, key: &'a str) -> &'a str {
-        self.entries.get(key).map_or(key, String::as_str)
+        self.entry(key).unwrap_or(key)
     }
 
-    /// The text of `key` with each `{name}` replaced by its value.
+    /// The text of `key` with each `{name}` replaced by its value (one pass,
+    /// by hand: `str::replace` would pull a substring searcher into the wasm).
     pub fn fill(&self, key: &str, args: &[(&str, &str)]) -> String {
-        let mut out = self.get(key).to_string();
-        for (name, value) in args {
-            out = out.replace(&format!("{{{name}}}"), value);
+        let template = self.get(key);
+        let mut out = String::with_capacity(template.len() + 16);
+        let mut rest = template;
+        while let Some(open) = rest.find('{') {
+            out.push_str(&rest[..open]);
+            let after = &rest[open + 1..];
+            let value = after.find('}').and_then(|close| {
+                args.iter()
+                    .find(|(n, _)| *n == &after[..close])
+                    .map(|a| (a.1, close))
+            });
+            match value {
+                Some((v, close)) => {
+                    out.push_str(v);
+                    rest = &after[close + 1..];
+                }
+                None => {
+                    out.push('{');
+                    rest = after;
+                }
+            }
         }
+        out.push_str(rest);
         out
     }
 
     /// `x` with `decimals` decimals and the catalog's decimal separator.
     pub fn num(&self, x: f64, decimals: usize) -> String {
         let s = format!("{x:.decimals$}");
-        match self.entries.get("number.decimal") {
-            Some(sep) if sep != "." => s.replace('.', sep),
+        match (self.entry("number.decimal"), s.find('.')) {
+            (Some(sep), Some(dot)) if sep != "." => [&s[..dot], sep, &s[dot + 1..]].concat(),
             _ => s,
         }
     }
@@ -82,13 +116,13 @@ impl Text {
     pub fn missing(&self) -> Vec<&'static str> {
         KEYS.iter()
             .copied()
-            .filter(|k| !self.entries.contains_key(*k))
+            .filter(|k| self.entry(k).is_none())
             .collect()
     }
 
     /// Parses a catalog module: `export default { "key": "text", ... };`
     /// whose object is strict JSON (the catalog files keep to that, checked
-    /// by the node unit tests). Only the `chart.*` and `number.*` keys are kept.
+    /// by the node unit tests). Only the keys of [`KEYS`] are kept.
     ///
     /// # Errors
     /// A message if the object cannot be found or parsed.
@@ -101,11 +135,7 @@ impl Text {
         let end = source.rfind('}').ok_or("no closing `}` in the catalog")?;
         let all: HashMap<String, String> =
             serde_json::from_str(&source[start..=end]).map_err(|e| e.to_string())?;
-        Ok(Text::new(
-            all.into_iter()
-                .filter(|(k, _)| k.starts_with("chart.") || k.starts_with("number."))
-                .collect(),
-        ))
+        Ok(Text::from_lookup(|k| all.get(k).cloned()))
     }
 
     /// The English catalog, `www/i18n/en.js`, compiled in (native builds only:
@@ -132,11 +162,16 @@ mod tests {
 
     #[test]
     fn placeholders_and_separators() {
-        let t = Text::new(HashMap::from([
-            ("a".to_string(), "x = {x} m, {x}".to_string()),
-            ("number.decimal".to_string(), ",".to_string()),
-        ]));
-        assert_eq!(t.fill("a", &[("x", &t.num(2.5, 2))]), "x = 2,50 m, 2,50");
+        let t = Text::from_lookup(|k| match k {
+            "chart.axis.x" => Some("x = {x} m, {x}".to_string()),
+            "number.decimal" => Some(",".to_string()),
+            _ => None,
+        });
+        assert_eq!(
+            t.fill("chart.axis.x", &[("x", &t.num(2.5, 2))]),
+            "x = 2,50 m, 2,50"
+        );
         assert_eq!(t.get("nope"), "nope");
+        assert_eq!(t.missing().len(), KEYS.len() - 2);
     }
 }

@@ -101,21 +101,18 @@ pub fn draw<DB: DrawingBackend>(
         ));
     }
     if !scene.compare.is_empty() {
-        let angles: Vec<String> = scene
-            .compare
-            .iter()
-            .map(|c| {
-                text.fill(
-                    "chart.trajectory.compare_angle",
-                    &[("angle", &text.num(c.theta0, 0))],
-                )
-            })
-            .collect();
+        let mut angles = String::new();
+        for (i, c) in scene.compare.iter().enumerate() {
+            if i > 0 {
+                angles.push_str(", ");
+            }
+            angles.push_str(&text.fill(
+                "chart.trajectory.compare_angle",
+                &[("angle", &text.num(c.theta0, 0))],
+            ));
+        }
         entries.push((
-            text.fill(
-                "chart.trajectory.compare",
-                &[("angles", &angles.join(", "))],
-            ),
+            text.fill("chart.trajectory.compare", &[("angles", &angles)]),
             Swatch::Line(muted, 1.5),
         ));
     }

@@ -130,8 +130,8 @@ impl ParamError {
     }
 }
 
-/// A unit in the words of an English message.
-fn unit_words(unit: &str) -> &str {
+/// A unit in the words of an English message (`deg` -> `degrees`).
+pub fn unit_words(unit: &str) -> &str {
     if unit == "deg" {
         "degrees"
     } else {

@@ -26,6 +26,7 @@ use crate::chart::text::Text;
 use crate::chart::trajectory::nearest_theta;
 use crate::chart::{ChartKind, Frame, Input, Style};
 use crate::export::{csv_file_name, trajectory_csv};
+use crate::physics::params::unit_words;
 use crate::physics::sweep::Sweep;
 use crate::physics::{Launch, Models, Reason};
 use crate::probe::{probe, rows};
@@ -33,7 +34,6 @@ use crate::schema::{Param, Values, FLAGS};
 use crate::solution::{Fault, Solution, MAX_AT};
 use js_sys::{Array, Object, Reflect};
 use plotters::prelude::*;
-use std::collections::HashMap;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
@@ -138,7 +138,7 @@ fn values(obj: &JsValue) -> Result<Values, JsValue> {
                 format!(
                     "{} must be a number ({}), got {}",
                     spec.name,
-                    spec.unit.replace("deg", "degrees"),
+                    unit_words(spec.unit),
                     describe(&v)
                 ),
             )
@@ -229,16 +229,10 @@ pub struct Widget {
 }
 
 fn catalog(text: &JsValue) -> Text {
-    if text.is_undefined() || text.is_null() {
+    if !text.is_object() {
         return Text::default();
     }
-    let all: HashMap<String, String> =
-        serde_wasm_bindgen::from_value(text.clone()).unwrap_or_default();
-    Text::new(
-        all.into_iter()
-            .filter(|(k, _)| k.starts_with("chart.") || k.starts_with("number."))
-            .collect(),
-    )
+    Text::from_lookup(|key| field(text, key).as_string())
 }
 
 #[wasm_bindgen]

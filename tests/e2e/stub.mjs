@@ -7,7 +7,10 @@ export class Widget {
   constructor(c) { this.c = c; }
   set(p) {
     if (p.v0 === 250) throw new Error("RuntimeError: unreachable (panicked at src/chart/mod.rs:1:1: boom)");
-    if (p.theta0 === 89.5) throw new Error("theta0 must be in (0, 90) degrees, got 89.5");
+    if (p.theta0 === 89.5) {
+      // a typed error, as the wasm throws them: the page reads param/reason/min/max, never the message
+      throw Object.assign(new Error("not shown"), { param: "theta0", reason: "out-of-range", value: 89.5, min: 0, max: 90, minOpen: true, maxOpen: true });
+    }
     this.redraw();
     return {
       params: { v0: p.v0, theta0: p.theta0, k: p.k, g: p.g },
@@ -18,6 +21,7 @@ export class Widget {
     };
   }
   set_pixel_ratio() {}
+  set_dark() {}
   redraw() {
     for (const cv of Object.values(this.c)) {
       const x = cv.getContext("2d");

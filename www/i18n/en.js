@@ -44,7 +44,8 @@ export default {
   "check.too_many": "{param} holds at most {max} items, got {value}",
   "check.flag": "{param} must be true or false",
   "check.unknown": "unknown parameter {param}: expected one of {names}",
-  "check.charts": "charts must be a subset of {charts}",
+  "check.charts": "charts must be an array, a subset of {charts}",
+  "check.chart": "charts: unknown chart {chart}, expected a subset of {charts}",
 
   "controls.heading": "Launch",
   "presets.legend": "Projectile (paper's examples)",

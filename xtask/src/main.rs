@@ -27,6 +27,9 @@ Commands:
                             native tests
   bench                     cargo bench, then tests/e2e/bench.mjs if present
   figures                   cargo run --release --example figures -- docs/figures
+  schema [--check]          Write www/js/schema.js from the Rust schema (src/schema.rs);
+                            --check only compares (tests/schema.rs also does)
+  unit                      node --test tests/unit (the page's pure modules; no build)
   help                      Show this message
 ";
 
@@ -61,6 +64,11 @@ fn run(args: &[String]) -> Result<()> {
             no_extra_args(rest)?;
             figures()
         }
+        "schema" => schema(rest),
+        "unit" => {
+            no_extra_args(rest)?;
+            test::unit_tests()
+        }
         "help" | "--help" | "-h" => {
             print!("{USAGE}");
             Ok(())
@@ -89,5 +97,18 @@ fn figures() -> Result<()> {
         "--",
         "docs/figures",
     ]);
+    util::run(&mut cmd)
+}
+
+fn schema(rest: &[String]) -> Result<()> {
+    let mut cmd = util::cargo();
+    cmd.args(["run", "--quiet", "--example", "schema"]);
+    match rest {
+        [] => {}
+        [flag] if flag == "--check" => {
+            cmd.args(["--", "--check"]);
+        }
+        [other, ..] => return Err(format!("unexpected argument `{other}`").into()),
+    }
     util::run(&mut cmd)
 }

@@ -31,6 +31,10 @@ const QUICK_STEPS: &[Step] = &[
         name: "native tests",
         run: native_tests,
     },
+    Step {
+        name: "page unit tests (node --test tests/unit)",
+        run: unit_tests,
+    },
 ];
 
 const BROWSER_STEPS: &[Step] = &[
@@ -116,6 +120,34 @@ fn native_tests() -> Result<()> {
     util::run(util::cargo().args(["test", "--workspace"]))
 }
 
+/// The page's pure modules (parameters, formatting, URL state, catalogs),
+/// imported straight from www/: no build, well under a second.
+pub fn unit_tests() -> Result<()> {
+    let dir = util::root().join("tests/unit");
+    let files = test_files(&dir, ".test.mjs")?;
+    let mut cmd = Command::new("node");
+    cmd.arg("--test").args(&files).current_dir(util::root());
+    util::run(&mut cmd)
+}
+
+/// The files of `dir` whose names end with `suffix`, sorted (from Node 21 on,
+/// `node --test DIR` treats DIR as a glob, so the files are listed by name).
+fn test_files(dir: &std::path::Path, suffix: &str) -> Result<Vec<PathBuf>> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| n.ends_with(suffix))
+        })
+        .collect();
+    files.sort();
+    if files.is_empty() {
+        return Err(format!("{} has no *{suffix} files", dir.display()).into());
+    }
+    Ok(files)
+}
+
 fn browser_tests() -> Result<()> {
     tools::ensure_wasm_target()?;
     tools::ensure_wasm_bindgen_cli()?; // provides wasm-bindgen-test-runner
@@ -148,20 +180,7 @@ fn e2e_tests() -> Result<()> {
         println!("note: tests/e2e/package.json does not exist yet; skipping end-to-end tests");
         return Ok(());
     }
-    // The test files by name: from Node 21 on, `node --test DIR` treats DIR as
-    // a glob/module, not a folder to search, so listing them works on every version.
-    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| {
-            p.file_name()
-                .and_then(|n| n.to_str())
-                .is_some_and(|n| n.ends_with(".test.mjs"))
-        })
-        .collect();
-    files.sort();
-    if files.is_empty() {
-        return Err("tests/e2e has no *.test.mjs files".into());
-    }
+    let files = test_files(&dir, ".test.mjs")?;
     let mut cmd = Command::new("node");
     // One file at a time: each test file drives its own chromium.
     cmd.args(["--test", "--test-concurrency=1"]).args(&files);

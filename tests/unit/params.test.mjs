@@ -1,0 +1,111 @@
+// The page's parameters: parsing, validation as data, and the words of each problem.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import {
+  DEFAULTS, PARAM, PARAM_NAMES, checkValue, parseFlag, parseNumber, problemError, problemOf, problemText,
+  sliderRange, sliderValueOf, validateCharts, validateParams, valueFromSlider,
+} from "../../www/js/params.js";
+import { PARAMS } from "../../www/js/schema.js";
+import { english as text } from "../../www/js/text.js";
+
+test("the parameters, their order and the default launch come from the schema", () => {
+  assert.deepEqual(PARAM_NAMES, ["v0", "theta0", "k", "g"]);
+  assert.deepEqual(DEFAULTS, { v0: 120, theta0: 45, k: 0.000625, g: 9.81, vacuum: false, compare: false });
+  for (const p of PARAMS) {
+    assert.ok(p.page.min <= p.default && p.default <= p.page.max, p.name);
+    assert.ok(p.supported.min <= p.page.min && p.page.max <= p.supported.max, p.name);
+  }
+});
+
+test("parseNumber is strict", () => {
+  for (const [s, v] of [["120", 120], [" 1e-5 ", 1e-5], ["-.5", -0.5], ["+3.", 3], ["1E3", 1000]]) assert.equal(parseNumber(s), v, s);
+  for (const s of ["", "abc", "1,5", "0x10", "1e", "Infinity", "NaN", "1 2", "--1"]) assert.ok(Number.isNaN(parseNumber(s)), s);
+  assert.ok(Number.isNaN(parseNumber(12)));
+  assert.equal(parseNumber("1e400"), Infinity);
+});
+
+test("parseFlag", () => {
+  for (const s of ["1", "true", "ON", " yes ", ""]) assert.equal(parseFlag(s), true, s);
+  for (const s of ["0", "false", "off", "No"]) assert.equal(parseFlag(s), false, s);
+  for (const s of ["2", "maybe", "<b>"]) assert.equal(parseFlag(s), null, s);
+});
+
+test("checkValue reports each problem as data against the page's range", () => {
+  assert.equal(checkValue("v0", 120), null);
+  assert.equal(checkValue("v0", 1), null);
+  assert.equal(checkValue("v0", 300), null);
+  const cases = [
+    [["v0", NaN, ""], "required"], [["v0", NaN, "abc"], "not-a-number"], [["v0", "120"], "not-a-number"],
+    [["v0", Infinity], "not-finite"], [["v0", 301], "out-of-range"], [["theta0", 0], "out-of-range"],
+    [["k", 1e-6], "out-of-range"], [["g", -5], "out-of-range"],
+  ];
+  for (const [args, reason] of cases) {
+    const p = checkValue(...args);
+    assert.equal(p.reason, reason, JSON.stringify(args));
+    assert.equal(p.param, args[0]);
+    assert.deepEqual([p.min, p.max], [PARAM[args[0]].page.min, PARAM[args[0]].page.max]);
+  }
+});
+
+test("problemText words every problem, naming the parameter, its value and its range", () => {
+  const t = (p) => problemText(p, text);
+  assert.equal(t(checkValue("v0", 500)), "v0 must be between 1 and 300 m/s, got 500.");
+  assert.equal(t(checkValue("theta0", NaN, "")), "theta0 is required: enter a number between 0.5 and 89.5 deg.");
+  assert.equal(t(checkValue("k", NaN, "abc")), "k must be a number between 0.00001 and 0.1 s²/m².");
+  assert.equal(t(checkValue("g", Infinity)), "g must be a finite number between 0.1 and 100 m/s².");
+  // typed errors of the wasm: the domain and the supported range
+  assert.equal(t({ param: "theta0", reason: "out-of-range", value: 95, min: 0, max: 90, minOpen: true, maxOpen: true }),
+    "theta0 must be in (0, 90) degrees, got 95");
+  assert.equal(t({ param: "v0", reason: "out-of-range", value: -5, min: 0, max: Infinity, minOpen: true, maxOpen: true }),
+    "v0 must be > 0 m/s, got -5");
+  assert.equal(t({ param: "theta0", reason: "unsupported", value: 1e-7, min: 1e-6, max: 89.999999, minOpen: false, maxOpen: false }),
+    "theta0 = 1e-7 is outside the supported range [0.000001, 89.999999] degrees");
+  assert.match(t({ param: "speed", reason: "unknown" }), /^unknown parameter speed: expected one of v0, theta0, k, g, vacuum, compare$/);
+  assert.equal(t({ param: "vacuum", reason: "wrong-type" }), "vacuum must be true or false");
+});
+
+test("problemOf reads only the typed fields of a thrown error", () => {
+  const e = Object.assign(new Error("text that is never read"), { param: "g", reason: "out-of-range", value: 0, min: 0, max: Infinity, minOpen: true });
+  assert.deepEqual(problemOf(e), { param: "g", reason: "out-of-range", value: 0, min: 0, max: Infinity, minOpen: true });
+  assert.equal(problemOf(new Error("g must be > 0")), null, "a message alone is not a problem");
+  assert.equal(problemOf("boom"), null);
+  assert.equal(problemOf(null), null);
+});
+
+test("validateParams throws Errors carrying the problem, and returns valid values", () => {
+  assert.deepEqual(validateParams({ v0: 50, vacuum: true }, text), { v0: 50, vacuum: true });
+  assert.deepEqual(validateParams(undefined, text), {});
+  const expect = (params, fields, E = RangeError) => {
+    try {
+      validateParams(params, text);
+    } catch (e) {
+      assert.ok(e instanceof E, `${e.constructor.name} for ${JSON.stringify(params)}`);
+      for (const [k, v] of Object.entries(fields)) assert.equal(e[k], v, k);
+      assert.match(e.message, new RegExp(`^(unknown parameter )?${fields.param}`));
+      return;
+    }
+    assert.fail(`no error for ${JSON.stringify(params)}`);
+  };
+  expect({ v0: -5 }, { param: "v0", reason: "out-of-range", value: -5, min: 1, max: 300 });
+  expect({ theta0: "45" }, { param: "theta0", reason: "not-a-number" });
+  expect({ speed: 3 }, { param: "speed", reason: "unknown" }, TypeError);
+  expect({ vacuum: "yes" }, { param: "vacuum", reason: "wrong-type" }, TypeError);
+  assert.deepEqual(validateParams({ charts: ["sweep"] }, text, ["charts"]), {});
+  assert.ok(problemError(checkValue("v0", 0), text) instanceof RangeError);
+});
+
+test("validateCharts keeps the canonical order and names an unknown chart", () => {
+  assert.deepEqual(validateCharts(["sweep", "trajectory", "sweep"], text), ["trajectory", "sweep"]);
+  assert.equal(validateCharts(undefined, text).length, 4);
+  assert.throws(() => validateCharts(["pie"], text), (e) => e instanceof RangeError && /pie/.test(e.message) && e.param === "charts");
+  assert.throws(() => validateCharts("trajectory", text), TypeError);
+});
+
+test("sliders: linear ones carry the value, the log one log10 with 3 significant digits", () => {
+  assert.deepEqual(sliderRange("k"), { min: "-5", max: "-1", step: "0.01" });
+  assert.deepEqual(sliderRange("theta0"), { min: "0.5", max: "89.5", step: "0.5" });
+  assert.equal(sliderValueOf("v0", 120), 120);
+  assert.ok(Math.abs(sliderValueOf("k", 0.001) + 3) < 1e-12);
+  assert.equal(valueFromSlider("k", "-3.2"), 0.000631);
+  assert.equal(valueFromSlider("theta0", "30.5"), 30.5);
+});

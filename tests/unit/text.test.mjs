@@ -1,0 +1,84 @@
+// The text catalogs: every key the page and the charts use exists, every catalog
+// has the keys and placeholders of English, and no catalog text becomes markup.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { readFileSync, readdirSync } from "node:fs";
+import { join } from "node:path";
+import { fileURLToPath } from "node:url";
+import en from "../../www/i18n/en.js";
+import { CHARTS, FLAGS, PARAMS, PLANETS, PROJECTILES } from "../../www/js/schema.js";
+import { escapeHtml, makeText, placeholders, plainText } from "../../www/js/text.js";
+
+const ROOT = fileURLToPath(new URL("../../", import.meta.url));
+const I18N = join(ROOT, "www/i18n");
+
+function sources(dir) {
+  return readdirSync(dir, { withFileTypes: true }).flatMap((e) =>
+    e.isDirectory() ? sources(join(dir, e.name)) : e.name.endsWith(".js") ? [join(dir, e.name)] : []);
+}
+
+test("every literal key the page's modules use is in the English catalog", () => {
+  const used = new Set();
+  for (const file of sources(join(ROOT, "www")).filter((f) => !f.includes("/i18n/"))) {
+    for (const m of readFileSync(file, "utf8").matchAll(/\b(?:t|html|has)\(\s*"([\w.\-/^]+)"/g)) used.add(m[1]);
+  }
+  assert.ok(used.size > 80, `found ${used.size} keys`);
+  const missing = [...used].filter((k) => !(k in en));
+  assert.deepEqual(missing, []);
+});
+
+test("every key built from the schema is in the English catalog", () => {
+  const keys = [];
+  for (const p of PARAMS) {
+    keys.push(`param.${p.name}.label`, `param.${p.name}.aria`, `unit.${p.unit}`, `unit.${p.unit}.words`, `unit.${p.unit}.spoken`);
+  }
+  for (const c of CHARTS) keys.push(`chart.${c}.title`, `chart.${c}.name`, `chart.${c}.caption`, `desc.${c}`);
+  for (const f of FLAGS) keys.push(`flag.${f}`);
+  for (const p of PROJECTILES) keys.push(`preset.${p.id}`);
+  for (const p of PLANETS) keys.push(`planet.${p.id}`);
+  assert.deepEqual(keys.filter((k) => !(k in en)), []);
+});
+
+test("every key the Rust charts draw (chart::text::KEYS) is in the English catalog", () => {
+  const rust = readFileSync(join(ROOT, "src/chart/text.rs"), "utf8");
+  const block = rust.slice(rust.indexOf("pub const KEYS"), rust.indexOf("];", rust.indexOf("pub const KEYS")));
+  const keys = [...block.matchAll(/"([^"]+)"/g)].map((m) => m[1]);
+  assert.ok(keys.length > 20);
+  assert.deepEqual(keys.filter((k) => !(k in en)), []);
+});
+
+test("every catalog is strict JSON inside `export default`, with English's keys and placeholders", async () => {
+  const files = readdirSync(I18N).filter((f) => f.endsWith(".js"));
+  assert.ok(files.includes("en.js"));
+  for (const file of files) {
+    const src = readFileSync(join(I18N, file), "utf8");
+    const start = src.indexOf("{", src.indexOf("export default"));
+    const parsed = JSON.parse(src.slice(start, src.lastIndexOf("}") + 1)); // what the Rust figures read
+    const { default: catalog } = await import(join(I18N, file));
+    assert.deepEqual(parsed, catalog, `${file}: the module and its JSON agree`);
+    assert.deepEqual(Object.keys(catalog).filter((k) => !(k in en)), [], `${file}: keys English lacks`);
+    assert.deepEqual(Object.keys(en).filter((k) => !(k in catalog)), [], `${file}: keys missing`);
+    for (const [k, v] of Object.entries(catalog)) {
+      assert.equal(typeof v, "string", `${file} ${k}`);
+      assert.deepEqual(placeholders(v), placeholders(en[k]), `${file} ${k}: placeholders`);
+    }
+  }
+});
+
+test("html() escapes the text and its arguments, then renders the math notation", () => {
+  const text = makeText({ a: "Launch speed *V*_{0} <b>&", b: "{x} m, *{y}*" });
+  assert.equal(text.html("a"), "Launch speed <i>V</i><sub>0</sub> &lt;b&gt;&amp;");
+  assert.equal(text.html("b", { x: "<img src=x onerror=alert(1)>", y: "*z*" }), "&lt;img src=x onerror=alert(1)&gt; m, <i>*z*</i>");
+  assert.equal(text.t("a"), "Launch speed V0 <b>&");
+  assert.equal(text.t("b", { x: 1 }), "1 m, {y}", "a missing argument stays visible");
+  assert.equal(plainText("*x*_{as}(*θ*_{0})"), "xas(θ0)");
+  assert.equal(escapeHtml(`"'`), "&quot;&#39;");
+});
+
+test("a key missing from a catalog falls back to English, then to the key itself", () => {
+  const text = makeText({ "probe.angle": "θ = {theta}° (test)" });
+  assert.equal(text.t("probe.angle", { theta: "1.00" }), "θ = 1.00° (test)");
+  assert.equal(text.t("probe.angle_off"), "off");
+  assert.equal(text.t("no.such.key"), "no.such.key");
+  assert.equal(text.has("no.such.key"), false);
+});

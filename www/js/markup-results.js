@@ -1,0 +1,102 @@
+// The results panel: x_as by every method, the apex and impact by every model, the
+// data table and the "working" coefficients. Same rules as markup.js.
+
+/** Rows of the data table. */
+export const TABLE_ROWS = 25;
+/** The data table's columns: key of Widget.points() and its format ("measure" or "angle"). */
+export const TABLE_COLUMNS = Object.freeze([
+  ["t", "measure"], ["x", "measure"], ["y", "measure"], ["v", "measure"], ["theta", "angle"],
+  ["analytic_x", "measure"], ["analytic_y", "measure"], ["analytic_t", "measure"],
+]);
+
+const ASYMPTOTES = ["analytic", "numeric", "exact", "formula12", "formula13"];
+/** Apex and impact rows: [catalog key, solve() path, sub-label key]. */
+const EVENTS = [
+  ["results.xa", "apex.{m}.x", "results.xa.sub"],
+  ["results.ta", "apex.{m}.t", "results.ta.sub"],
+  ["results.L", "impact.{m}.x", "results.L.sub"],
+  ["results.T", "impact.{m}.t", "results.T.sub"],
+  ["results.thetad", "impact.{m}.theta", "results.thetad.sub"],
+];
+const MODELS = ["analytic", "numeric", "exact"];
+/** The working panel: coefficient and the paper's formula it comes from. */
+const WORKING = [
+  ["alpha1", "(5)"], ["alpha2", "(5)"], ["theta1", "(§4)"], ["beta0", "(9)"], ["beta1", "(9)"], ["beta2", "(9)"],
+  ["b1", "(6)"], ["b2", "(6)"], ["b3", "(6)"], ["b4", "(6)"], ["d0", "(§4)"], ["d1", "(§4)"], ["d2", "(§4)"],
+  ["A1", "(6)"], ["A2", "(6)"], ["A3", "(§4)"], ["B1", "(7)"], ["B2", "(7)"], ["B3", "(7)"],
+];
+
+const cells = (path) => MODELS.map((m) => `<td class="num" data-readout="${path.replace("{m}", m)}">—</td>`).join("");
+
+function asymptoteTable(text) {
+  const rows = ASYMPTOTES.map((m) => `
+                <tr><th scope="row">${text.html(`results.asymptote.${m}`)}</th><td class="num" data-readout="asymptote.${m}">—</td><td class="num" data-readout="asymptote.${m}.error">—</td></tr>`).join("");
+  return `
+          <div class="table-wrap">
+            <table class="readouts">
+              <caption>${text.html("results.asymptote.caption")}</caption>
+              <thead>
+                <tr><th scope="col">${text.html("results.method")}</th><th scope="col" class="num">${text.html("results.xas")}</th><th scope="col" class="num">${text.html("results.error")}</th></tr>
+              </thead>
+              <tbody>${rows}
+              </tbody>
+            </table>
+          </div>`;
+}
+
+function eventsTable(text) {
+  const rows = EVENTS.map(([label, path, sub]) => `
+                <tr><th scope="row">${text.html(label)} <span class="sub-label">${text.html(sub)}</span></th>${cells(path)}</tr>`).join("");
+  return `
+          <div class="table-wrap">
+            <table class="readouts">
+              <caption>${text.html("results.events.caption")}</caption>
+              <thead>
+                <tr><th scope="col">${text.html("results.quantity")}</th><th scope="col" class="num">${text.html("results.analytic")} <span class="sub-label">${text.html("results.analytic.ref")}</span></th><th scope="col" class="num">${text.html("results.rk4")}</th><th scope="col" class="num">${text.html("results.exact")}</th></tr>
+              </thead>
+              <tbody>
+                <tr><th scope="row"><abbr title="${text.html("results.H.title")}">${text.html("results.H")}</abbr>${text.html("results.H.unit")}</th>${cells("apex.{m}.y")}</tr>${rows}
+              </tbody>
+            </table>
+          </div>`;
+}
+
+function dataTable(text) {
+  return `
+        <details class="data-view" data-section="data">
+          <summary>${text.html("table.summary")}</summary>
+          <div class="table-wrap">
+            <table class="readouts data-table">
+              <caption>${text.html("table.caption", { n: TABLE_ROWS })}</caption>
+              <thead>
+                <tr>${TABLE_COLUMNS.map(([c]) => `<th scope="col" class="num">${text.html(`col.${c}`)}</th>`).join("")}</tr>
+              </thead>
+              <tbody data-points></tbody>
+            </table>
+          </div>
+        </details>`;
+}
+
+function working(text) {
+  return `
+        <details class="working" data-section="working">
+          <summary>${text.html("working.summary")}</summary>
+          <p class="hint">${text.html("working.hint")}</p>
+          <dl class="working-list">
+            ${WORKING.map(([k, ref]) => `<div><dt>${text.html(`working.${k}`)} <span class="ref">${ref}</span></dt><dd data-readout="working.${k}">—</dd></div>`).join("")}
+          </dl>
+          <p class="formula">${text.html("working.formula")}</p>
+        </details>`;
+}
+
+/** The results panel. */
+export function resultsMarkup(id, text) {
+  return `
+      <section class="panel results" aria-labelledby="${id("results-heading")}">
+        <h2 id="${id("results-heading")}">${text.html("results.heading")}</h2>
+        <div class="tables">${asymptoteTable(text)}${eventsTable(text)}
+        </div>
+        ${dataTable(text)}
+        ${working(text)}
+      </section>`;
+}

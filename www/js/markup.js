@@ -1,0 +1,123 @@
+// The widget's markup: constant templates whose words come from the catalog as
+// safe markup (text.html escapes, see text.js), plus generated ids. Nothing from
+// the URL, an input or a caller is ever put here; values are written later with
+// textContent. The results panel is in markup-results.js.
+import { fmtPlain } from "./format.js";
+import { PARAM, PARAM_NAMES, PLANETS, PROJECTILES, FLAGS, sliderRange } from "./params.js";
+import { resultsMarkup } from "./markup-results.js";
+
+/** Lowest probe angle (the trajectory only approaches −90° asymptotically). */
+export const PROBE_MIN = -89;
+
+function paramMarkup(id, name, text) {
+  const p = PARAM[name];
+  const unit = text.html(`unit.${p.unit}`);
+  const s = sliderRange(name);
+  const hint = name === "k";
+  const describedBy = hint ? `${id("k-error")} ${id("k-vterm")}` : id(`${name}-error`);
+  const vterm = hint
+    ? `<p class="hint" id="${id("k-vterm")}">${text.html("param.k.hint")} <output data-readout="vterm" for="${id("k-number")}">—</output> ${text.html("param.k.hint_unit")}</p>`
+    : "";
+  return `
+    <div class="param" data-param="${name}">
+      <div class="param-head">
+        <label for="${id(`${name}-number`)}">${text.html(`param.${name}.label`)} <span class="visually-hidden">${text.html("param.in_unit", { unit: text.t(`unit.${p.unit}.words`) })}</span></label>
+        <span class="param-input">
+          <input id="${id(`${name}-number`)}" type="number" name="${name}" min="${fmtPlain(p.page.min)}" max="${fmtPlain(p.page.max)}" step="any" inputmode="decimal" aria-describedby="${describedBy}">
+          <span class="unit">${unit}</span>
+        </span>
+      </div>
+      <input type="range" name="${name}" min="${s.min}" max="${s.max}" step="${s.step}" aria-label="${text.html(`param.${name}.aria`)}">
+      ${vterm}
+      <p id="${id(`${name}-error`)}" class="field-error" role="alert" data-error="${name}" hidden></p>
+    </div>`;
+}
+
+function probeMarkup(id, text) {
+  const cols = ["t", "x", "y", "v"];
+  const cells = (prefix) => cols.map((c) => `<td class="num" data-probe="${prefix}${c}">—</td>`).join("");
+  return `
+        <div class="probe" data-probe-panel>
+          <div class="probe-control">
+            <label for="${id("probe")}">${text.html("probe.label")}</label>
+            <output for="${id("probe")}" data-probe-angle>—</output>
+          </div>
+          <input id="${id("probe")}" type="range" name="probe" min="${PROBE_MIN}" max="45" step="0.5" value="0" aria-describedby="${id("probe-help")}">
+          <p class="hint" id="${id("probe-help")}">${text.html("probe.help")}</p>
+          <div class="table-wrap">
+            <table class="readouts probe-table" data-probe-table>
+              <caption class="visually-hidden">${text.html("probe.caption")} <span data-probe-status></span></caption>
+              <thead><tr><th scope="col"><span class="visually-hidden">${text.html("probe.method")}</span></th>${cols.map((c) => `<th scope="col" class="num">${text.html(`col.${c}`)}</th>`).join("")}</tr></thead>
+              <tbody>
+                <tr><th scope="row">${text.html("probe.rk4")}</th>${cells("")}</tr>
+                <tr><th scope="row">${text.html("probe.analytic")}</th>${cells("analytic.")}</tr>
+              </tbody>
+            </table>
+          </div>
+        </div>`;
+}
+
+function chartMarkup(id, name, text) {
+  return `
+      <figure class="chart" data-figure="${name}" aria-labelledby="${id(`${name}-heading`)}">
+        <div class="chart-head">
+          <h3 id="${id(`${name}-heading`)}">${text.html(`chart.${name}.title`)}</h3>
+          <button type="button" class="small" data-action="export-png" data-target="${name}" aria-label="${text.html("action.export-png.aria", { chart: text.t(`chart.${name}.name`) })}">${text.html("action.export-png")}</button>
+        </div>
+        <div class="canvas-frame"><canvas data-chart="${name}" role="img" aria-labelledby="${id(`${name}-heading`)}" aria-describedby="${id(`${name}-desc`)}" width="600" height="450"></canvas></div>
+        <figcaption>${text.html(`chart.${name}.caption`)}</figcaption>
+        ${name === "trajectory" ? probeMarkup(id, text) : ""}
+        <p id="${id(`${name}-desc`)}" class="chart-desc" data-desc="${name}">${text.html("chart.loading")}</p>
+      </figure>`;
+}
+
+function presetButtons(list, attr, text, label) {
+  return list.map((p) => `<button type="button" ${attr}="${p.id}" aria-pressed="false">${label(p)}</button>`).join("\n            ");
+}
+
+function controlsMarkup(id, text) {
+  const planet = (p) => text.html(`planet.${p.id}`, { g: fmtPlain(p.values.g) });
+  return `
+    <section class="panel controls" aria-labelledby="${id("controls-heading")}">
+      <h2 id="${id("controls-heading")}">${text.html("controls.heading")}</h2>
+      <form class="controls-form" data-controls novalidate>
+        ${PARAM_NAMES.map((n) => paramMarkup(id, n, text)).join("")}
+        <fieldset class="presets">
+          <legend>${text.html("presets.legend")}</legend>
+          <div class="button-row">
+            ${presetButtons(PROJECTILES, "data-preset", text, (p) => text.html(`preset.${p.id}`))}
+          </div>
+        </fieldset>
+        <fieldset class="presets">
+          <legend>${text.html("planets.legend")}</legend>
+          <div class="button-row">
+            ${presetButtons(PLANETS, "data-gravity", text, planet)}
+          </div>
+        </fieldset>
+        <fieldset class="toggles">
+          <legend>${text.html("flags.legend")}</legend>
+          ${FLAGS.map((f) => `<label class="check"><input type="checkbox" name="${f}"><span>${text.html(`flag.${f}`)}</span></label>`).join("\n          ")}
+        </fieldset>
+        <div class="button-row actions">
+          <button type="button" data-action="reset">${text.html("action.reset")}</button>
+          <button type="button" data-action="export-csv">${text.html("action.export-csv")}</button>
+        </div>
+      </form>
+    </section>`;
+}
+
+/** The whole widget for the given charts. `id(name)` makes an instance-unique id. */
+export function widgetMarkup(id, charts, text) {
+  return `
+  <div class="banner banner-error" role="alert" data-alert hidden></div>
+  <div class="layout">
+    ${controlsMarkup(id, text)}
+    <div class="content">
+      <section class="charts" aria-label="${text.html("charts.aria")}">
+        ${charts.map((c) => chartMarkup(id, c, text)).join("")}
+      </section>
+      ${resultsMarkup(id, text)}
+    </div>
+  </div>
+  <p class="visually-hidden" role="status" aria-live="polite" aria-atomic="true" data-live></p>`;
+}

@@ -1,0 +1,64 @@
+// What the widget says: the alert area (keyed messages, some dismissible), the error
+// beside each field, and the polite live region. Text only, through textContent.
+
+export class Messages {
+  constructor(scope, text) {
+    this.scope = scope;
+    this.text = text;
+    this.shown = new Map();
+    this.liveTimer = 0;
+  }
+
+  /** Show (or with null, clear) the error beside parameter `name`. */
+  field(name, message) {
+    const box = this.scope.$(`[data-error="${name}"]`);
+    const field = this.scope.numberField(name);
+    if (!box || !field) return;
+    if (message) {
+      if (box.textContent !== message) box.textContent = message;
+      box.hidden = false;
+      field.setAttribute("aria-invalid", "true");
+    } else {
+      box.textContent = "";
+      box.hidden = true;
+      field.removeAttribute("aria-invalid");
+    }
+  }
+
+  /** Show (or with null, clear) one message {title, text, dismissible} in the alert area. */
+  alert(key, message) {
+    if (message) this.shown.set(key, message);
+    else if (this.shown.has(key)) this.shown.delete(key);
+    else return;
+    const box = this.scope.$("[data-alert]");
+    box.replaceChildren();
+    for (const [k, msg] of this.shown) {
+      const wrap = document.createElement("div");
+      wrap.className = "banner-item";
+      const p = document.createElement("p");
+      const strong = document.createElement("strong");
+      strong.textContent = msg.title;
+      p.append(strong);
+      if (msg.text) p.append(" ", msg.text);
+      wrap.append(p);
+      if (msg.dismissible) {
+        const b = document.createElement("button");
+        b.type = "button";
+        b.textContent = this.text.t("action.dismiss");
+        b.addEventListener("click", () => this.alert(k, null));
+        wrap.append(b);
+      }
+      box.append(wrap);
+    }
+    box.hidden = this.shown.size === 0;
+  }
+
+  /** Announce `message()` in the live region once changes pause for half a second. */
+  announce(message) {
+    this.scope.cancel(this.liveTimer);
+    this.liveTimer = this.scope.later(() => {
+      const m = message();
+      if (m) this.scope.$("[data-live]").textContent = m;
+    }, 500);
+  }
+}

@@ -1,0 +1,152 @@
+// The launch parameters as the page sees them: built from the Rust schema
+// (schema.js), with strict parsing and validation that report problems as data
+// ({param, reason, value, min, max, ...}), and one function that words a problem.
+import { CHARTS, FLAGS, PARAMS, PLANETS, PROJECTILES } from "./schema.js";
+import { fmtPlain } from "./format.js";
+
+export { CHARTS, FLAGS, PLANETS, PROJECTILES };
+
+/** name -> spec. */
+export const PARAM = Object.freeze(Object.fromEntries(PARAMS.map((p) => [p.name, p])));
+export const PARAM_NAMES = Object.freeze(PARAMS.map((p) => p.name));
+
+/** The default launch (the paper's Figure 4), with every flag off. */
+export const DEFAULTS = Object.freeze({
+  ...Object.fromEntries(PARAMS.map((p) => [p.name, p.default])),
+  ...Object.fromEntries(FLAGS.map((f) => [f, false])),
+});
+
+const NUMBER_RE = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?$/;
+
+/** Strictly parse a decimal number; returns NaN for anything else. */
+export function parseNumber(text) {
+  if (typeof text !== "string") return NaN;
+  const t = text.trim();
+  if (!NUMBER_RE.test(t)) return NaN;
+  return Number(t);
+}
+
+/** "1", "true", "on", "yes" or "" -> true; "0", "false", "off", "no" -> false; else null. */
+export function parseFlag(text) {
+  const t = String(text).trim().toLowerCase();
+  if (t === "1" || t === "true" || t === "on" || t === "yes" || t === "") return true;
+  if (t === "0" || t === "false" || t === "off" || t === "no") return false;
+  return null;
+}
+
+/**
+ * null if `value` is acceptable on the page for parameter `name`, else a problem
+ * {param, reason, value, min, max} against the page's range. `raw` is the text typed.
+ */
+export function checkValue(name, value, raw) {
+  const { min, max } = PARAM[name].page;
+  const problem = (reason) => ({ param: name, reason, value, min, max, minOpen: false, maxOpen: false });
+  if (raw !== undefined && raw.trim() === "") return problem("required");
+  if (typeof value !== "number" || Number.isNaN(value)) return problem("not-a-number");
+  if (!Number.isFinite(value)) return problem("not-finite");
+  if (value < min || value > max) return problem("out-of-range");
+  return null;
+}
+
+/** A problem as data from a typed error thrown by the wasm (its own fields only). */
+export function problemOf(error) {
+  if (!error || typeof error !== "object" || typeof error.param !== "string" || typeof error.reason !== "string") return null;
+  const p = { param: error.param, reason: error.reason };
+  for (const key of ["value", "min", "max"]) if (typeof error[key] === "number") p[key] = error[key];
+  for (const key of ["minOpen", "maxOpen"]) if (typeof error[key] === "boolean") p[key] = error[key];
+  return p;
+}
+
+/** "(0, 90)" or "[0.000001, 89.999999]": every digit of the bounds (89.999999 is not 90). */
+function intervalText(p) {
+  return `${p.minOpen ? "(" : "["}${String(p.min)}, ${String(p.max)}${p.maxOpen ? ")" : "]"}`;
+}
+
+/** The words of a problem, from the catalog `text`. */
+export function problemText(p, text) {
+  const spec = PARAM[p.param];
+  const base = { param: p.param, value: fmtPlain(p.value), min: String(p.min), max: String(p.max) };
+  if (!spec) {
+    if (p.reason === "unknown") return text.t("check.unknown", { ...base, names: [...PARAM_NAMES, ...FLAGS].join(", ") });
+    if (p.reason === "too-many") return text.t("check.too_many", base);
+    return text.t("check.flag", base);
+  }
+  const unit = text.t(`unit.${spec.unit}`);
+  const range = text.t("check.range", { min: fmtPlain(spec.page.min), max: fmtPlain(spec.page.max), unit });
+  const onPage = p.minOpen === false && p.maxOpen === false && p.min === spec.page.min && p.max === spec.page.max;
+  switch (p.reason) {
+    case "required":
+      return text.t("check.required", { ...base, range });
+    case "not-a-number":
+      return text.t("check.not_a_number", { ...base, range });
+    case "not-finite":
+      return onPage || p.min === undefined
+        ? text.t("check.not_finite", { ...base, range })
+        : text.t("check.domain", { ...base, interval: intervalText(p), unit: text.t(`unit.${spec.unit}.words`) });
+    case "out-of-range":
+      if (onPage || p.min === undefined) return text.t("check.out_of_range", { ...base, range });
+      if (p.max === Infinity) return text.t("check.domain_above", { ...base, unit: text.t(`unit.${spec.unit}.words`) });
+      return text.t("check.domain", { ...base, interval: intervalText(p), unit: text.t(`unit.${spec.unit}.words`) });
+    case "unsupported":
+      return text.t("check.unsupported", { ...base, interval: intervalText(p), unit: text.t(`unit.${spec.unit}.words`) });
+    default:
+      return text.t("check.not_a_number", { ...base, range });
+  }
+}
+
+/** An Error carrying the problem's data (what mount().set() throws). */
+export function problemError(p, text) {
+  const e = p.reason === "unknown" || p.reason === "wrong-type" ? new TypeError(problemText(p, text)) : new RangeError(problemText(p, text));
+  return Object.assign(e, p);
+}
+
+/** Slider position for a value (log10 for a log slider). */
+export function sliderValueOf(name, value) {
+  return PARAM[name].log ? Math.log10(value) : value;
+}
+
+/** Value for a slider position; a log slider keeps 3 significant digits so the field reads cleanly. */
+export function valueFromSlider(name, position) {
+  const v = Number(position);
+  return PARAM[name].log ? Number((10 ** v).toPrecision(3)) : v;
+}
+
+/** The slider's min, max and step attributes. */
+export function sliderRange(name) {
+  const p = PARAM[name];
+  const f = p.log ? Math.log10 : (x) => x;
+  return { min: String(f(p.page.min)), max: String(f(p.page.max)), step: String(p.step) };
+}
+
+/**
+ * Validate a params object for mount() / set(); returns the values or throws an
+ * Error with {param, reason, ...}. `options` are extra keys allowed through.
+ */
+export function validateParams(params, text, options = []) {
+  if (params === undefined || params === null) return {};
+  if (typeof params !== "object") throw Object.assign(new TypeError("params must be an object"), { param: "params", reason: "wrong-type" });
+  const values = {};
+  for (const [key, value] of Object.entries(params)) {
+    if (PARAM[key]) {
+      const problem = checkValue(key, value);
+      if (problem) throw problemError(problem, text);
+      values[key] = value;
+    } else if (FLAGS.includes(key)) {
+      if (typeof value !== "boolean") throw problemError({ param: key, reason: "wrong-type" }, text);
+      values[key] = value;
+    } else if (!options.includes(key)) {
+      throw problemError({ param: key, reason: "unknown" }, text);
+    }
+  }
+  return values;
+}
+
+/** The charts to show, in canonical order without duplicates; throws for an unknown name. */
+export function validateCharts(charts, text) {
+  if (charts === undefined) return [...CHARTS];
+  const bad = (E, key, chart) => Object.assign(new E(text.t(key, { chart: String(chart), charts: CHARTS.join(", ") })),
+    { param: "charts", reason: E === TypeError ? "wrong-type" : "unknown" });
+  if (!Array.isArray(charts)) throw bad(TypeError, "check.charts");
+  for (const c of charts) if (!CHARTS.includes(c)) throw bad(RangeError, "check.chart", c);
+  return CHARTS.filter((c) => charts.includes(c));
+}

@@ -1,0 +1,74 @@
+// Everything written from a solve() result: the data-readout cells, the charts'
+// text alternatives, the data table and the live summary.
+import { fmtAngle, fmtMeasure, fmtPlain, getPath, readoutText } from "./format.js";
+import { TABLE_COLUMNS, TABLE_ROWS } from "./markup-results.js";
+
+const FORMAT = { measure: fmtMeasure, angle: fmtAngle };
+
+/** Fill every [data-readout] under `root`; `k` is for the terminal speed. */
+export function updateReadouts(scope, r, k) {
+  for (const el of scope.$$("[data-readout]")) el.textContent = readoutText(el.dataset.readout, r, k);
+}
+
+/** The text alternative of each chart. `p` is the launch, `flags` the overlays. */
+export function describeCharts(text, r, p, flags) {
+  const v = (key) => readoutText(key, r);
+  const args = {
+    v0: fmtPlain(p.v0), theta0: fmtPlain(p.theta0), k: fmtPlain(p.k),
+    x11: v("asymptote.analytic"), xrk4: v("asymptote.numeric"), xexact: v("asymptote.exact"),
+    x12: v("asymptote.formula12"), x13: v("asymptote.formula13"),
+    h: v("apex.analytic.y"), xa: v("apex.analytic.x"), l: v("impact.analytic.x"), t: v("impact.analytic.t"),
+    thetad: v("impact.analytic.theta"), theta1: v("working.theta1"),
+  };
+  for (const c of ["alpha1", "alpha2", "beta0", "beta1", "beta2"]) args[c] = v(`working.${c}`);
+  return {
+    trajectory: text.t("desc.trajectory", args) +
+      (flags.vacuum ? text.t("desc.trajectory.vacuum") : "") +
+      (flags.compare ? text.t("desc.trajectory.compare") : "") +
+      text.t("desc.trajectory.table"),
+    angle: text.t("desc.angle", args),
+    approximation: text.t("desc.approximation", args),
+    sweep: text.t("desc.sweep", args),
+  };
+}
+
+export function updateDescriptions(scope, text, charts, r, p, flags) {
+  const desc = describeCharts(text, r, p, flags);
+  for (const name of charts) {
+    const el = scope.$(`[data-desc="${name}"]`);
+    if (el && desc[name] !== undefined && el.textContent !== desc[name]) el.textContent = desc[name];
+  }
+}
+
+/** The live region's summary of a result. */
+export function liveSummary(text, r) {
+  const v = (key) => readoutText(key, r);
+  return text.t("live.summary", {
+    x11: v("asymptote.analytic"), xexact: v("asymptote.exact"),
+    h: v("apex.exact.y"), l: v("impact.exact.x"), t: v("impact.exact.t"),
+  });
+}
+
+/** Fill the data table (only while it is open). */
+export function updateTable(scope, widget) {
+  const details = scope.$('[data-section="data"]');
+  if (!details || !details.open || !widget) return;
+  let pts;
+  try {
+    pts = widget.points(TABLE_ROWS);
+  } catch {
+    pts = [];
+  }
+  const rows = [];
+  for (const p of Array.isArray(pts) ? pts : []) {
+    const tr = document.createElement("tr");
+    for (const [key, format] of TABLE_COLUMNS) {
+      const td = document.createElement("td");
+      td.className = "num";
+      td.textContent = FORMAT[format](getPath(p, key));
+      tr.append(td);
+    }
+    rows.push(tr);
+  }
+  scope.$("[data-points]").replaceChildren(...rows);
+}

@@ -1,0 +1,64 @@
+// URL state: the query string read into validated values (with what was ignored and
+// why), and the query string for a state. Pure: no DOM, no globals.
+import { fmtPlain } from "./format.js";
+import { CHARTS, DEFAULTS, FLAGS, PARAM, PARAM_NAMES, checkValue, parseFlag, parseNumber } from "./params.js";
+
+const MAX_SHOWN = 60; // characters of an ignored parameter's name shown in the alert
+
+/** Read the query string: {values, charts, embed, ignored: ["name: reason", …]}. */
+export function readUrl(search, text) {
+  const out = { values: {}, charts: null, embed: false, ignored: [] };
+  let params;
+  try {
+    params = new URLSearchParams(search);
+  } catch {
+    return out;
+  }
+  const shortName = (n) => (n.length > MAX_SHOWN ? `${n.slice(0, MAX_SHOWN)}…` : n);
+  const seen = new Set();
+  for (const [name, raw] of params) {
+    if (seen.has(name)) continue; // the first occurrence wins, like URLSearchParams.get
+    seen.add(name);
+    if (PARAM[name]) {
+      const value = parseNumber(raw);
+      const problem = checkValue(name, value, raw);
+      if (problem) {
+        const p = PARAM[name];
+        const args = { name, default: fmtPlain(DEFAULTS[name]) };
+        if (problem.reason === "required") out.ignored.push(text.t("url.empty", args));
+        else if (problem.reason === "not-a-number") out.ignored.push(text.t("url.not_a_number", args));
+        else {
+          const range = text.t("check.range", { min: fmtPlain(p.page.min), max: fmtPlain(p.page.max), unit: text.t(`unit.${p.unit}`) });
+          out.ignored.push(text.t("url.out_of_range", { ...args, range }));
+        }
+      } else {
+        out.values[name] = value;
+      }
+    } else if (FLAGS.includes(name)) {
+      const v = parseFlag(raw);
+      if (v === null) out.ignored.push(text.t("url.flag", { name, default: DEFAULTS[name] ? 1 : 0 }));
+      else out.values[name] = v;
+    } else if (name === "embed") {
+      const v = parseFlag(raw);
+      if (v === null) out.ignored.push(text.t("url.embed"));
+      else out.embed = v;
+    } else if (name === "charts") {
+      const list = raw.split(",").map((s) => s.trim()).filter(Boolean);
+      if (list.length && list.every((c) => CHARTS.includes(c))) out.charts = CHARTS.filter((c) => list.includes(c));
+      else out.ignored.push(text.t("url.charts", { charts: CHARTS.join(", ") }));
+    } else {
+      out.ignored.push(text.t("url.unknown", { name: shortName(name) }));
+    }
+  }
+  return out;
+}
+
+/** Query string for a state (only known parameters, in a fixed order). */
+export function queryFor(values, { embed = false, charts = null } = {}) {
+  const q = new URLSearchParams();
+  for (const name of PARAM_NAMES) q.set(name, String(values[name]));
+  for (const name of FLAGS) if (values[name]) q.set(name, "1");
+  if (charts && charts.length < CHARTS.length) q.set("charts", charts.join(","));
+  if (embed) q.set("embed", "1");
+  return q.toString();
+}
