@@ -46,11 +46,17 @@ pub fn trajectory_csv(models: &Models) -> String {
     out
 }
 
-/// The download name, e.g. `trajectory-v0-120-theta0-45.csv`.
+/// The download name, e.g. `trajectory-v0-120-theta0-45.csv`, and
+/// `trajectory-v0-120-theta0-45-h0-50.csv` from a height.
 pub fn csv_file_name(models: &Models) -> String {
     let l = &models.launch;
+    let height = if l.h0() > 0.0 {
+        format!("-h0-{}", compact(l.h0()))
+    } else {
+        String::new()
+    };
     format!(
-        "trajectory-v0-{}-theta0-{}.csv",
+        "trajectory-v0-{}-theta0-{}{height}.csv",
         compact(l.v0()),
         compact(l.theta0_deg())
     )

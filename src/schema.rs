@@ -34,13 +34,16 @@ pub enum Param {
     K,
     /// Gravitational acceleration g, m/s^2.
     G,
+    /// Launch height h0 above the ground, m (the ground is at y = -h0).
+    H0,
 }
 
 impl Param {
     /// How many parameters there are.
-    pub const COUNT: usize = 4;
+    pub const COUNT: usize = 5;
     /// Every parameter, in the order the page shows them and `Launch::new` checks them.
-    pub const ALL: [Param; Param::COUNT] = [Param::V0, Param::Theta0, Param::K, Param::G];
+    pub const ALL: [Param; Param::COUNT] =
+        [Param::V0, Param::Theta0, Param::K, Param::G, Param::H0];
 
     /// Its entry in the schema.
     pub fn spec(self) -> &'static Spec {
@@ -206,6 +209,26 @@ pub const SPECS: [Spec; Param::COUNT] = [
         domain: Interval::open(0.0, f64::INFINITY),
         supported: Interval::closed(1e-50, 1e50),
     },
+    Spec {
+        param: Param::H0,
+        name: "h0",
+        symbol: "h0",
+        unit: "m",
+        default: 0.0,
+        required: false,
+        page: Interval::closed(0.0, 1000.0),
+        log: false,
+        step: 1.0,
+        domain: Interval {
+            min: 0.0,
+            max: f64::INFINITY,
+            min_open: false,
+            max_open: true,
+        },
+        // Past its terminal speed the ball falls straight down, so any depth
+        // is cheap (physics/numeric.rs); 1e50 keeps h0 + y finite.
+        supported: Interval::closed(0.0, 1e50),
+    },
 ];
 
 /// One value per parameter, indexed by [`Param`]; serialises as
@@ -338,7 +361,10 @@ mod tests {
     #[test]
     fn values_serialise_in_schema_order() {
         let json = serde_json::to_string(&Values::defaults()).unwrap();
-        assert_eq!(json, r#"{"v0":120.0,"theta0":45.0,"k":0.000625,"g":9.81}"#);
+        assert_eq!(
+            json,
+            r#"{"v0":120.0,"theta0":45.0,"k":0.000625,"g":9.81,"h0":0.0}"#
+        );
     }
 
     #[test]

@@ -184,3 +184,150 @@ fn exact_reference_is_self_consistent() {
     .value;
     assert!(rel(e.y(th), y_theta) < 1e-12, "{} vs {y_theta}", e.y(th));
 }
+
+/// Launch heights for a launch, as multiples of its length scale 1/(g k):
+/// from a step off a wall to a fall long past the terminal speed (where the
+/// models finish with a vertical fall, `Trajectory::impact`).
+fn heights(l: &Launch) -> [f64; 5] {
+    let scale = 1.0 / (l.g() * l.k());
+    [0.01, 0.1, 1.0, 10.0, 100.0].map(|c| c * scale)
+}
+
+#[test]
+fn launch_height_rk4_within_1e_6_of_exact_and_analytic_close() {
+    let (mut worst_rk4, mut worst_analytic) = (0.0f64, [0.0f64; 3]);
+    for l in grid().into_iter().step_by(3) {
+        for h0 in heights(&l) {
+            let l = l.with_h0(h0).expect("a valid height");
+            let (n, e, a) = (Numeric::solve(&l), Exact::new(&l), Analytic::new(&l));
+            let (ei, ai) = (e.impact(), a.impact());
+            for (name, err) in [
+                ("L", rel(n.impact.x, ei.x)),
+                ("T", rel(n.impact.t, ei.t)),
+                ("theta_d", rel(n.impact.theta, ei.theta)),
+            ] {
+                assert!(err < RK4_TOLERANCE, "{l:?}: RK4 {name} off by {err:e}");
+                worst_rk4 = worst_rk4.max(err);
+            }
+            // The ground is below the launch: farther and later than from h0 = 0.
+            let level = Exact::new(&l.with_h0(0.0).expect("h0 = 0")).impact();
+            assert!(
+                ei.x > level.x && ei.t > level.t && ei.theta < level.theta,
+                "{l:?}"
+            );
+            // (L and x_as are separate quadratures to 1e-13: equal to 1e-10 when the fall ends vertical.)
+            assert!(ei.x < e.asymptote() * (1.0 + 1e-10), "{l:?}: L beyond x_as");
+            for (w, v) in worst_analytic.iter_mut().zip([
+                rel(ai.x, ei.x),
+                rel(ai.t, ei.t),
+                rel(ai.theta, ei.theta),
+            ]) {
+                *w = w.max(v);
+            }
+        }
+    }
+    eprintln!(
+        "launch heights: worst RK4 {worst_rk4:.2e}; analytic L {:.2e} T {:.2e} theta_d {:.2e}",
+        worst_analytic[0], worst_analytic[1], worst_analytic[2]
+    );
+    // The paper's approximation error, as for h0 = 0.
+    assert!(
+        worst_analytic[0] < 0.018 && worst_analytic[1] < 0.018,
+        "{worst_analytic:?}"
+    );
+}
+
+#[test]
+fn launch_height_vacuum_limit_and_terminal_fall() {
+    // V0 sqrt(k) = 0.01 and a fall short against 1/(g k): the vacuum range
+    // from a height, L = V0 cos/g (V0 sin + sqrt(V0^2 sin^2 + 2 g h0)), within 0.1 %.
+    let k: f64 = 0.000625;
+    let v0 = 0.01 / k.sqrt();
+    for (th, h0) in [(10.0, 0.05), (45.0, 0.1), (80.0, 0.02)] {
+        let l = Launch::new(v0, th, k, 9.81).unwrap().with_h0(h0).unwrap();
+        let (s, c) = l.theta0().sin_cos();
+        let vacuum = v0 * c / 9.81 * (v0 * s + (v0 * v0 * s * s + 2.0 * 9.81 * h0).sqrt());
+        for (name, got) in [
+            ("exact", Exact::new(&l).impact().x),
+            ("RK4", Numeric::solve(&l).impact.x),
+            ("analytic", Analytic::new(&l).impact().x),
+        ] {
+            assert!(
+                rel(got, vacuum) < 1e-3,
+                "{name} {th} {h0}: {got} vs {vacuum}"
+            );
+        }
+    }
+    // The switch to a vertical fall (the ground below y(VERTICAL)) is
+    // continuous: L and T just above and just below it agree.
+    let l = Launch::figure_4();
+    for m in [
+        &Exact::new(&l) as &dyn Trajectory,
+        &Analytic::new(&l) as &dyn Trajectory,
+    ] {
+        let switch = -m.y(projectile_widget::physics::VERTICAL);
+        let at = |f: f64| {
+            let lh = l.with_h0(switch * f).unwrap();
+            if m.asymptote() == Analytic::new(&l).asymptote() {
+                Analytic::new(&lh).impact()
+            } else {
+                Exact::new(&lh).impact()
+            }
+        };
+        let (above, below) = (at(1.0 - 1e-12), at(1.0 + 1e-12));
+        assert!(
+            rel(above.x, below.x) < 1e-9 && rel(above.t, below.t) < 1e-9,
+            "{above:?} {below:?}"
+        );
+    }
+    // Far below, the ball falls at V_term: each extra metre costs 1/V_term s.
+    for h0 in [1e4, 1e5, 1e6] {
+        let (a, b) = (l.with_h0(h0).unwrap(), l.with_h0(h0 + 100.0).unwrap());
+        let per_metre = (Exact::new(&b).impact().t - Exact::new(&a).impact().t) / 100.0;
+        assert!(rel(per_metre, 1.0 / l.v_term()) < 1e-6, "{h0}: {per_metre}");
+        let rk4 = (Numeric::solve(&b).impact.t - Numeric::solve(&a).impact.t) / 100.0;
+        assert!(rel(rk4, 1.0 / l.v_term()) < 1e-6, "{h0}: RK4 {rk4}");
+    }
+}
+
+#[test]
+fn vertical_fall_matches_the_quadrature_below_vertical() {
+    // From VERTICAL down to -pi/2 + eps, the closed-form vertical fall against
+    // the exact quadratures of x and t (slow steep launches, where V is still
+    // well below V_term at VERTICAL, included).
+    use projectile_widget::physics::{vertical_fall, VERTICAL};
+    for (v0, th0, g) in [
+        (0.12, 89.0, 0.1),
+        (120.0, 45.0, 9.81),
+        (0.12, 85.0, 0.1),
+        (4000.0, 30.0, 100.0),
+    ] {
+        let k = 0.000625;
+        let e = Exact::new(&Launch::new(v0, th0, k, g).unwrap());
+        for eps in [1e-7, 1e-8, 1e-9] {
+            let th = -FRAC_PI_2 + eps;
+            let f = vertical_fall(
+                VERTICAL + FRAC_PI_2,
+                e.speed(VERTICAL),
+                g,
+                k,
+                e.y(VERTICAL) - e.y(th),
+            );
+            let (dx, dt) = (e.x(th) - e.x(VERTICAL), e.t(th) - e.t(VERTICAL));
+            assert!(
+                rel(f.x, dx) < 1e-6,
+                "{v0} {th0} {eps:e}: dx {} vs {dx}",
+                f.x
+            );
+            assert!(
+                rel(f.t, dt) < 1e-9,
+                "{v0} {th0} {eps:e}: dt {} vs {dt}",
+                f.t
+            );
+            assert!(
+                rel(f.theta.to_radians() + FRAC_PI_2, eps) < 1e-4,
+                "{v0} {th0} {eps:e}: theta"
+            );
+        }
+    }
+}

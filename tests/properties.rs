@@ -14,6 +14,7 @@ use projectile_widget::physics::analytic::Analytic;
 use projectile_widget::physics::exact::Exact;
 use projectile_widget::physics::numeric::Numeric;
 use projectile_widget::physics::{Launch, Param, Trajectory};
+use projectile_widget::schema::Values;
 use projectile_widget::solution::solve;
 use proptest::prelude::*;
 use proptest::test_runner::Config;
@@ -302,11 +303,13 @@ proptest! {
 #[test]
 fn launch_new_rejects_the_special_values() {
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 0.0, -0.0, -1.0] {
-        for (i, p) in Param::ALL.iter().enumerate() {
-            let mut v = [120.0, 45.0, 0.000625, 9.81];
-            v[i] = bad;
-            let e = Launch::new(v[0], v[1], v[2], v[3]).unwrap_err();
-            assert_eq!(e.param(), *p);
+        for p in Param::ALL {
+            // h0 = 0 is the ground itself: valid.
+            if p == Param::H0 && bad == 0.0 {
+                continue;
+            }
+            let e = Launch::from_values(Values::defaults().with(p, bad)).unwrap_err();
+            assert_eq!(e.param(), p);
             assert!(e.to_string().starts_with(&format!("{} must be ", p.name())));
         }
     }

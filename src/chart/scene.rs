@@ -104,6 +104,8 @@ pub struct Scene {
     pub apex: Point,
     /// Impact x (RK4).
     pub impact_x: f64,
+    /// The ground's y = -h0, m (0 for a launch from the ground).
+    pub ground: f64,
     /// x(theta) by RK4: (theta deg, x).
     pub angle_numeric: Vec<(f64, f64)>,
     /// x(theta) by (10): (theta deg, x).
@@ -190,6 +192,7 @@ impl Scene {
             asymptote: (a.asymptote_11(), n.asymptote, models.exact.asymptote()),
             apex: n.apex,
             impact_x: n.impact.x,
+            ground: -l.h0(),
             angle_numeric,
             angle_analytic,
             f_exact: curve(f_floor, th0d, 200, &f),

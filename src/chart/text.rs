@@ -9,7 +9,7 @@
 //! The page hands the catalog to the wasm `Widget`; natively (figures, tests)
 //! [`Text::english`] reads the English catalog itself. A key the catalog lacks
 //! is drawn as the key, so a gap is visible rather than silent, and
-//! `tests/catalog` checks that every key in [`KEYS`] is present.
+//! the unit test below and tests/unit/text.test.mjs check that every key of [`KEYS`] is in the English catalog.
 
 #[cfg(not(target_arch = "wasm32"))]
 use std::collections::HashMap;
@@ -30,6 +30,7 @@ pub const KEYS: &[&str] = &[
     "chart.trajectory.asymptote",
     "chart.trajectory.asymptote_label",
     "chart.trajectory.vacuum",
+    "chart.trajectory.ground",
     "chart.trajectory.compare",
     "chart.trajectory.compare_angle",
     "chart.angle.asymptote",

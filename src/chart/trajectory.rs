@@ -60,9 +60,14 @@ pub fn draw<DB: DrawingBackend>(
     if !scene.vacuum.is_empty() {
         y_max = y_max.max(scene.vacuum.iter().fold(0.0f64, |m, p| m.max(p.1)));
     }
-    // Show a stretch below the ground so the approach to the asymptote is visible.
-    let y_min = -0.45 * y_max.max(0.25 * x_max);
-    let xr = 0.0..x_max * 1.06;
+    // Show a stretch below the launch level so the approach to the asymptote
+    // is visible, and from a height, the ground below the cliff too.
+    let ground = scene.ground;
+    let cliff = ground < 0.0;
+    let y_min = (-0.45 * y_max.max(0.25 * x_max)).min(ground - 0.08 * (y_max - ground));
+    // From a height, a strip left of x = 0 shows the cliff's face.
+    let x_min = if cliff { -0.04 * x_max } else { 0.0 };
+    let xr = x_min..x_max * 1.06;
     // Headroom above the apex for the x_as label.
     let yr = y_min..y_max * 1.15;
     let (num, ana, fg, muted) = (
@@ -116,6 +121,12 @@ pub fn draw<DB: DrawingBackend>(
             Swatch::Line(muted, 1.5),
         ));
     }
+    if cliff {
+        entries.push((
+            text.fill("chart.trajectory.ground", &[("h", &text.num(-ground, 1))]),
+            Swatch::Line(muted, 3.0),
+        ));
+    }
     let area = legend(root, style, &entries)?;
     let mut chart = axes(
         &area,
@@ -129,6 +140,17 @@ pub fn draw<DB: DrawingBackend>(
         [(xr.start, 0.0), (xr.end, 0.0)],
         style.line(muted, 1.0),
     ))?;
+    if cliff {
+        // The cliff (filled, left of the launch point) and the ground.
+        chart.draw_series(std::iter::once(Rectangle::new(
+            [(xr.start, ground), (0.0, 0.0)],
+            style.grid().filled(),
+        )))?;
+        chart.draw_series(LineSeries::new(
+            [(xr.start, 0.0), (0.0, 0.0), (0.0, ground), (xr.end, ground)],
+            style.line(muted, 3.0),
+        ))?;
+    }
 
     let floor = yr.start;
     let dot = style.px(if narrow { 2.0 } else { 2.5 });
@@ -209,7 +231,7 @@ pub fn draw<DB: DrawingBackend>(
         fg.filled(),
     )))?;
     chart.draw_series(std::iter::once(Cross::new(
-        (scene.impact_x, 0.0),
+        (scene.impact_x, ground),
         marker,
         style.line(fg, 2.0),
     )))?;

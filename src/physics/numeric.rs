@@ -147,7 +147,7 @@ pub struct Numeric {
     pub asymptote: f64,
     /// The apex, located in its step.
     pub apex: Point,
-    /// The impact on y = 0, located in its step.
+    /// The impact on the ground y = -h0, located in its step.
     pub impact: Impact,
 }
 
@@ -185,9 +185,13 @@ impl Numeric {
         let mut apex = None;
         let mut impact = None;
         let tail = |s: &State| s.v * s.v * (s.theta + FRAC_PI_2) / sys.g;
-        // Until the impact, no step may exceed a fraction of the vacuum time of
-        // ascent, so a flat shot's apex and impact fall in different steps.
-        let event_cap = EVENT_FRACTION * launch.v0() * launch.theta0().sin() / launch.g();
+        let ground = -launch.h0();
+        // Until the impact, no step may exceed a fraction of the vacuum time
+        // scale of the flight (the ascent, or the fall from h0), so a flat
+        // shot's apex and impact fall in different steps.
+        let time_scale = (launch.v0() * launch.theta0().sin() / launch.g())
+            .max((2.0 * launch.h0() / launch.g()).sqrt());
+        let event_cap = EVENT_FRACTION * time_scale;
         for _ in 0..MAX_STEPS {
             let mut h = eps * s.v / (sys.g * (1.0 + sys.k * s.v * s.v));
             if impact.is_none() {
@@ -202,8 +206,8 @@ impl Numeric {
                     t: t + hs,
                 });
             }
-            if impact.is_none() && apex.is_some() && next.y <= 0.0 && s.y > 0.0 {
-                let (hs, e) = sys.locate(&s, h, |q| q.y);
+            if impact.is_none() && apex.is_some() && next.y <= ground && s.y > ground {
+                let (hs, e) = sys.locate(&s, h, |q| q.y - ground);
                 impact = Some(Impact {
                     x: e.x,
                     t: t + hs,
@@ -215,9 +219,30 @@ impl Numeric {
             if keep_samples {
                 samples.push(sample(t, &s));
             }
-            if impact.is_some() && tail(&s) <= TAIL_TOLERANCE * s.x {
+            if tail(&s) <= TAIL_TOLERANCE * s.x {
                 break;
             }
+        }
+        // Still above the ground with the path vertical (a launch from high
+        // up): the rest is a straight fall at the terminal speed V reached,
+        // added as the last sample (see `Trajectory::impact`).
+        if impact.is_none() && apex.is_some() && s.y > ground && s.v > 0.0 {
+            let fall = super::vertical_fall(s.theta + FRAC_PI_2, s.v, sys.g, sys.k, s.y - ground);
+            let end = Impact {
+                x: s.x + fall.x,
+                t: t + fall.t,
+                theta: fall.theta,
+            };
+            if keep_samples {
+                samples.push(Sample {
+                    t: end.t,
+                    x: end.x,
+                    y: ground,
+                    v: s.v,
+                    theta: end.theta.to_radians(),
+                });
+            }
+            impact = Some(end);
         }
         let nan_point = Point {
             x: f64::NAN,

@@ -211,7 +211,8 @@ impl fmt::Display for Shown {
     }
 }
 
-/// A validated launch: V0 (m/s), theta0 (degrees as given, and radians), k (s^2/m^2), g (m/s^2).
+/// A validated launch: V0 (m/s), theta0 (degrees as given, and radians), k (s^2/m^2), g (m/s^2)
+/// and the launch height h0 (m).
 ///
 /// The angle is kept in both units: `to_radians().to_degrees()` does not
 /// round-trip (30 comes back as 29.999999999999996), and the API echoes and
@@ -233,7 +234,8 @@ pub struct Launch {
 
 impl Launch {
     /// Validates and builds a launch. `theta0_deg` is in degrees; every other
-    /// parameter of the schema takes its default.
+    /// parameter of the schema takes its default (h0 = 0: the ground is the
+    /// launch level).
     ///
     /// # Errors
     /// As [`Launch::from_values`].
@@ -313,6 +315,18 @@ impl Launch {
     /// Gravity g, m/s^2.
     pub fn g(&self) -> f64 {
         self.values[Param::G]
+    }
+    /// Launch height h0 above the ground, m: the impact is where y = -h0.
+    pub fn h0(&self) -> f64 {
+        self.values[Param::H0]
+    }
+
+    /// The same launch from another height (m).
+    ///
+    /// # Errors
+    /// As [`Launch::from_values`], for h0.
+    pub fn with_h0(&self, h0: f64) -> Result<Self, ParamError> {
+        Launch::from_values(self.values.with(Param::H0, h0))
     }
     /// Terminal speed V_term = 1/sqrt(k), m/s.
     pub fn v_term(&self) -> f64 {

@@ -107,9 +107,11 @@ test("data table view: about 25 rows × 8 numeric columns from the RK4 trajector
 test("screen-reader text: slider valuetext with units, debounced polite summary, chart descriptions follow changes", () => withPage(env, { path: "" }, async ({ page }) => {
   const vt = await page.$$eval("[data-controls] input[type=range]", (els) => els.map((e) => e.getAttribute("aria-valuetext")));
   assert.deepEqual(vt, ["120 metres per second", "45 degrees",
-    "0.000625 seconds squared per metre squared, terminal speed 40.0 metres per second", "9.81 metres per second squared"]);
+    "0.000625 seconds squared per metre squared, terminal speed 40.0 metres per second", "9.81 metres per second squared",
+    "0 metres"]);
   const labels = await page.$$eval("[data-controls] input[type=number]", (els) => els.map((e) => e.labels[0].textContent.replace(/\s+/g, " ").trim()));
-  assert.deepEqual(labels, ["Launch speed V0 in m/s", "Launch angle θ0 in degrees", "Drag factor k in s²/m²", "Gravity g in m/s²"]);
+  assert.deepEqual(labels, ["Launch speed V0 in m/s", "Launch angle θ0 in degrees", "Drag factor k in s²/m²", "Gravity g in m/s²",
+    "Launch height h0 in m"]);
   await page.waitForFunction(() => document.querySelector("[data-live]").textContent.includes("293.9"));
   // several quick changes -> one summary after they settle
   await page.focus("[data-controls] input[type=range][name=v0]");

@@ -3,6 +3,11 @@ import { test } from "node:test";
 import assert from "node:assert/strict";
 import { allReadouts, canvasHashes, queryOf, readout, useEnv, withPage } from "./lib.mjs";
 import { useStub } from "./stub.mjs";
+import { fmtPlain } from "../../www/js/format.js";
+import { PARAM } from "../../www/js/params.js";
+
+/** [min, max] of a parameter's page range, formatted as the page prints them. */
+const pageRange = (name) => [fmtPlain(PARAM[name].page.min), fmtPlain(PARAM[name].page.max)];
 
 const env = useEnv();
 
@@ -65,7 +70,8 @@ test(`bad number input (${BAD.map((b) => JSON.stringify(b)).join(", ")}) shows a
     await page.waitForTimeout(60); // give a frame the chance to (wrongly) redraw
     assert.equal(await alert.isVisible(), true, `alert for ${JSON.stringify(bad)}`);
     const text = await alert.textContent();
-    assert.ok(text.includes("v0") && text.includes("1") && text.includes("300"), `message for ${JSON.stringify(bad)}: ${text}`);
+    const [lo, hi] = pageRange("v0");
+    assert.ok(text.startsWith("v0 ") && text.includes(` ${lo} `) && text.includes(` ${hi} `), `message for ${JSON.stringify(bad)}: ${text}`);
     assert.equal(await field.getAttribute("aria-invalid"), "true");
     assert.deepEqual(await allReadouts(page), before, `readouts kept after ${JSON.stringify(bad)}`);
     assert.equal(await page.inputValue("input[type=range][name=v0]"), "120");
@@ -81,7 +87,8 @@ test(`bad number input (${BAD.map((b) => JSON.stringify(b)).join(", ")}) shows a
   assert.equal(await field.getAttribute("aria-invalid"), null);
 }));
 
-const RANGES = { theta0: ["0.5", "89.5"], k: ["0.00001", "0.1"], g: ["0.1", "100"] };
+// The page's ranges as the messages print them, from the schema (no literals to drift).
+const RANGES = Object.fromEntries(["theta0", "k", "g"].map((n) => [n, pageRange(n)]));
 test("theta0, k and g: -5, 0, 1e400, abc, empty and too large each show an alert naming the parameter and range", () => withPage(env, { path: "" }, async ({ page }) => {
   const before = await allReadouts(page);
   const img = () => page.$eval("canvas[data-chart=trajectory]", (c) => c.toDataURL());

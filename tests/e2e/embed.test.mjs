@@ -64,7 +64,7 @@ test("Copy embed code: an iframe snippet for the current state, copied to the cl
   const src = code.match(/src="([^"]+)"/)[1].replace(/&amp;/g, "&");
   const u = new URL(src);
   assert.equal(u.origin, new URL(env.baseUrl).origin);
-  assert.deepEqual(Object.fromEntries(u.searchParams), { v0: "70", theta0: "30", k: "0.002", g: "9.81", vacuum: "1", embed: "1" });
+  assert.deepEqual(Object.fromEntries(u.searchParams), { v0: "70", theta0: "30", k: "0.002", g: "9.81", h0: "0", vacuum: "1", embed: "1" });
   assert.match(await page.textContent("#embed-status"), /copied/i);
   assert.equal(await page.evaluate(() => navigator.clipboard.readText()), code);
   // the snippet follows later changes

@@ -2,6 +2,7 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { allReadouts, canvasInfo, readout, useEnv, withPage } from "./lib.mjs";
+import { PARAM_NAMES } from "../../www/js/params.js";
 
 const env = useEnv();
 
@@ -78,7 +79,7 @@ test("page structure: title, CSP, labelled controls, no inline script/style/hand
   assert.equal(audit.styleTags, 0);
   assert.equal(audit.handlers, 0);
   assert.deepEqual(audit.unlabelled, []);
-  assert.deepEqual(audit.sliders.map((x) => x[0]).sort(), ["g", "k", "probe", "theta0", "v0"]);
+  assert.deepEqual(audit.sliders.map((x) => x[0]).sort(), [...PARAM_NAMES, "probe"].sort(), "a slider per parameter of the schema, and the probe");
   for (const [name, vt] of audit.sliders) assert.match(vt || "", /\d/, `aria-valuetext of ${name}`);
 }));
 

@@ -1,7 +1,8 @@
 // URL state: query parameters set the initial state, hostile values are ignored, the URL follows the state.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { queryOf, readout, useEnv, withPage } from "./lib.mjs";
+import { canvasHashes, queryOf, readout, useEnv, withPage } from "./lib.mjs";
+import { PARAM_NAMES } from "../../www/js/params.js";
 
 const env = useEnv();
 
@@ -66,7 +67,7 @@ test("hostile URL parameters: no dialog, no injected element, alert lists them, 
   assert.equal(q.theta0, "45");
   assert.equal(q.k, "0.000625");
   assert.equal(q.g, "9.81");
-  assert.deepEqual(Object.keys(q).sort(), ["g", "k", "theta0", "v0"], "only known parameters stay in the address bar");
+  assert.deepEqual(Object.keys(q).sort(), [...PARAM_NAMES].sort(), "only the schema's parameters stay in the address bar");
   // all four charts drawn with the defaults
   assert.equal(await page.locator("canvas[data-chart]").count(), 4);
   // dismiss works from the keyboard
@@ -98,4 +99,27 @@ test("URL follows the state via replaceState", () => withPage(env, { path: "?v0=
   await page.waitForSelector('html[data-app="ready"]');
   assert.equal(await page.inputValue("input[type=number][name=v0]"), "70");
   assert.equal(await page.isChecked("input[type=checkbox][name=compare]"), true);
+}));
+
+test("h0 launches from a height: farther and later than from the ground, cliff and ground drawn", () => withPage(env, { path: "?h0=100" }, async ({ page }) => {
+  assert.equal(await page.inputValue("input[type=number][name=h0]"), "100");
+  assert.equal(await page.inputValue("input[type=range][name=h0]"), "100");
+  const num = async (key) => Number(await readout(page, key));
+  const [l, t, th] = [await num("impact.exact.x"), await num("impact.exact.t"), await num("impact.exact.theta")];
+  // The Figure 4 launch from 100 m (examples/solve -- 120 45 0.000625 --h0 100): L = 272.9 m, T = 12.04 s.
+  assert.equal(await readout(page, "impact.exact.x"), "272.9");
+  assert.equal(await readout(page, "impact.numeric.x"), "272.9");
+  assert.equal(await readout(page, "impact.exact.t"), "12.04");
+  assert.ok(th < -80, `impact angle ${th}`);
+  assert.equal(await readout(page, "asymptote.exact"), "294.7", "the asymptote does not depend on h0");
+  assert.match(await page.textContent('[data-desc="trajectory"]'), /from 100 m above the ground/);
+  const before = await canvasHashes(page);
+  await page.fill("input[type=number][name=h0]", "0");
+  await page.waitForFunction(() => document.querySelector('[data-readout="impact.exact.x"]').textContent === "252.5");
+  assert.ok(await num("impact.exact.t") < t && await num("impact.exact.x") < l);
+  const after = await canvasHashes(page);
+  assert.notEqual(after.trajectory, before.trajectory, "the trajectory chart redraws without the cliff");
+  assert.equal(after.sweep, before.sweep, "x_as(theta0) does not depend on h0");
+  await page.fill("input[type=number][name=h0]", "-1");
+  assert.match(await page.textContent('[data-error="h0"]'), /^h0 must be between 0 and 1000 m, got -1\.$/);
 }));

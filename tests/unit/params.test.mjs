@@ -9,8 +9,8 @@ import { PARAMS } from "../../www/js/schema.js";
 import { english as text } from "../../www/js/text.js";
 
 test("the parameters, their order and the default launch come from the schema", () => {
-  assert.deepEqual(PARAM_NAMES, ["v0", "theta0", "k", "g"]);
-  assert.deepEqual(DEFAULTS, { v0: 120, theta0: 45, k: 0.000625, g: 9.81, vacuum: false, compare: false });
+  assert.deepEqual(PARAM_NAMES, ["v0", "theta0", "k", "g", "h0"]);
+  assert.deepEqual(DEFAULTS, { v0: 120, theta0: 45, k: 0.000625, g: 9.81, h0: 0, vacuum: false, compare: false });
   for (const p of PARAMS) {
     assert.ok(p.page.min <= p.default && p.default <= p.page.max, p.name);
     assert.ok(p.supported.min <= p.page.min && p.page.max <= p.supported.max, p.name);
@@ -60,7 +60,10 @@ test("problemText words every problem, naming the parameter, its value and its r
     "v0 must be > 0 m/s, got -5");
   assert.equal(t({ param: "theta0", reason: "unsupported", value: 1e-7, min: 1e-6, max: 89.999999, minOpen: false, maxOpen: false }),
     "theta0 = 1e-7 is outside the supported range [0.000001, 89.999999] degrees");
-  assert.match(t({ param: "speed", reason: "unknown" }), /^unknown parameter speed: expected one of v0, theta0, k, g, vacuum, compare$/);
+  assert.equal(t({ param: "h0", reason: "out-of-range", value: -1, min: 0, max: Infinity, minOpen: false, maxOpen: true }),
+    "h0 must be >= 0 m, got -1");
+  assert.equal(t(checkValue("h0", 2000)), "h0 must be between 0 and 1000 m, got 2000.");
+  assert.match(t({ param: "speed", reason: "unknown" }), /^unknown parameter speed: expected one of v0, theta0, k, g, h0, vacuum, compare$/);
   assert.equal(t({ param: "vacuum", reason: "wrong-type" }), "vacuum must be true or false");
 });
 

@@ -31,9 +31,9 @@ test("bad and unknown parameters are ignored, each with its reason", () => {
 });
 
 test("queryFor writes every parameter in schema order, flags only when on", () => {
-  assert.equal(queryFor(DEFAULTS), "v0=120&theta0=45&k=0.000625&g=9.81");
+  assert.equal(queryFor(DEFAULTS), "v0=120&theta0=45&k=0.000625&g=9.81&h0=0");
   assert.equal(queryFor({ ...DEFAULTS, compare: true }, { embed: true, charts: ["sweep"] }),
-    "v0=120&theta0=45&k=0.000625&g=9.81&compare=1&charts=sweep&embed=1");
-  const again = readUrl(`?${queryFor({ ...DEFAULTS, v0: 55.5 })}`, text);
-  assert.deepEqual(again.values, { v0: 55.5, theta0: 45, k: 0.000625, g: 9.81 });
+    "v0=120&theta0=45&k=0.000625&g=9.81&h0=0&compare=1&charts=sweep&embed=1");
+  const again = readUrl(`?${queryFor({ ...DEFAULTS, v0: 55.5, h0: 25 })}`, text);
+  assert.deepEqual(again.values, { v0: 55.5, theta0: 45, k: 0.000625, g: 9.81, h0: 25 });
 });

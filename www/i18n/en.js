@@ -6,6 +6,9 @@ export default {
   "language.name": "English",
   "number.decimal": ".",
 
+  "unit.m": "m",
+  "unit.m.words": "m",
+  "unit.m.spoken": "metres",
   "unit.m/s": "m/s",
   "unit.m/s.words": "m/s",
   "unit.m/s.spoken": "metres per second",
@@ -30,6 +33,8 @@ export default {
   "param.k.hint_unit": "m/s",
   "param.g.label": "Gravity *g*",
   "param.g.aria": "Gravity g in m/s²",
+  "param.h0.label": "Launch height *h*_{0}",
+  "param.h0.aria": "Launch height h0 above the ground in m",
   "param.valuetext": "{value} {unit}",
   "param.k.valuetext": "{value} {unit}, terminal speed {vterm} metres per second",
 
@@ -40,6 +45,7 @@ export default {
   "check.out_of_range": "{param} must be {range}, got {value}.",
   "check.domain": "{param} must be in {interval} {unit}, got {value}",
   "check.domain_above": "{param} must be > {min} {unit}, got {value}",
+  "check.domain_at_least": "{param} must be >= {min} {unit}, got {value}",
   "check.unsupported": "{param} = {value} is outside the supported range {interval} {unit}",
   "check.too_many": "{param} holds at most {max} items, got {value}",
   "check.flag": "{param} must be true or false",
@@ -94,6 +100,7 @@ export default {
   "chart.trajectory.asymptote": "asymptote (11) {x} m",
   "chart.trajectory.asymptote_label": "x_as = {x} m (11)",
   "chart.trajectory.vacuum": "vacuum parabola",
+  "chart.trajectory.ground": "ground y = −{h} m",
   "chart.trajectory.compare": "θ0 = {angles}",
   "chart.trajectory.compare_angle": "{angle}°",
   "chart.angle.asymptote": "x_as = {x} m",
@@ -108,6 +115,7 @@ export default {
   "chart.sweep.marker": " θ0 = {theta0}°: {x} m",
 
   "desc.trajectory": "Trajectory for V0 = {v0} m/s, θ0 = {theta0}°: asymptote by (11) {x11} m, RK4 {xrk4} m, exact {xexact} m; apex {h} m at x = {xa} m; lands at L = {l} m after {t} s.",
+  "desc.trajectory.height": " Launched from {h0} m above the ground.",
   "desc.trajectory.vacuum": " The vacuum parabola is overlaid.",
   "desc.trajectory.compare": " Trajectories for θ0 = 20°, 50° and 80° are overlaid.",
   "desc.trajectory.table": " The data table under Results lists the points.",

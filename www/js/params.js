@@ -85,7 +85,9 @@ export function problemText(p, text) {
         : text.t("check.domain", { ...base, interval: intervalText(p), unit: text.t(`unit.${spec.unit}.words`) });
     case "out-of-range":
       if (onPage || p.min === undefined) return text.t("check.out_of_range", { ...base, range });
-      if (p.max === Infinity) return text.t("check.domain_above", { ...base, unit: text.t(`unit.${spec.unit}.words`) });
+      if (p.max === Infinity) {
+        return text.t(p.minOpen === false ? "check.domain_at_least" : "check.domain_above", { ...base, unit: text.t(`unit.${spec.unit}.words`) });
+      }
       return text.t("check.domain", { ...base, interval: intervalText(p), unit: text.t(`unit.${spec.unit}.words`) });
     case "unsupported":
       return text.t("check.unsupported", { ...base, interval: intervalText(p), unit: text.t(`unit.${spec.unit}.words`) });

@@ -23,6 +23,7 @@ export function describeCharts(text, r, p, flags) {
   for (const c of ["alpha1", "alpha2", "beta0", "beta1", "beta2"]) args[c] = v(`working.${c}`);
   return {
     trajectory: text.t("desc.trajectory", args) +
+      (p.h0 > 0 ? text.t("desc.trajectory.height", { h0: fmtPlain(p.h0) }) : "") +
       (flags.vacuum ? text.t("desc.trajectory.vacuum") : "") +
       (flags.compare ? text.t("desc.trajectory.compare") : "") +
       text.t("desc.trajectory.table"),

@@ -29,6 +29,12 @@ export const PARAMS = Object.freeze([
     domain: Object.freeze({ min: 0, max: Infinity, minOpen: true, maxOpen: true }),
     supported: Object.freeze({ min: 1e-50, max: 1e50, minOpen: false, maxOpen: false }),
   }),
+  Object.freeze({
+    name: "h0", symbol: "h0", unit: "m", default: 0, required: false, log: false, step: 1,
+    page: Object.freeze({ min: 0, max: 1000, minOpen: false, maxOpen: false }),
+    domain: Object.freeze({ min: 0, max: Infinity, minOpen: false, maxOpen: true }),
+    supported: Object.freeze({ min: 0, max: 1e50, minOpen: false, maxOpen: false }),
+  }),
 ]);
 
 /** On/off options (URL 1/0, checkboxes, set() booleans). */

@@ -22,9 +22,9 @@ Commands:
   serve [--port N] [--no-build]
                             Build dist/ (unless --no-build) and serve it on
                             http://127.0.0.1:N/ (default port 8000)
-  test [--quick]            fmt, clippy (native + wasm32), native tests, browser
-                            tests and end-to-end tests; --quick stops after the
-                            native tests
+  test [--quick]            fmt, clippy (native + wasm32), native tests, page unit
+                            tests, browser tests and end-to-end tests; --quick
+                            stops before the browser tests
   bench                     cargo bench, then tests/e2e/bench.mjs if present
   figures                   cargo run --release --example figures -- docs/figures
   schema [--check]          Write www/js/schema.js from the Rust schema (src/schema.rs);
