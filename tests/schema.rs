@@ -6,7 +6,9 @@
 mod common;
 
 use projectile_widget::chart::ChartKind;
-use projectile_widget::codegen::{schema_module, SCHEMA_PATH};
+use projectile_widget::codegen::{
+    locales_module, schema_module, CATALOG_DIR, LOCALES_PATH, SCHEMA_PATH,
+};
 use projectile_widget::schema::{Param, FLAGS};
 
 fn repo_file(path: &str) -> String {
@@ -20,6 +22,17 @@ fn the_committed_page_schema_is_current() {
         repo_file(SCHEMA_PATH) == schema_module(),
         "{SCHEMA_PATH} is stale: run `cargo xtask schema` and commit it"
     );
+}
+
+#[test]
+fn the_committed_list_of_languages_is_current() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(CATALOG_DIR);
+    let expected = locales_module(&dir).expect("the catalogs parse");
+    assert!(
+        repo_file(LOCALES_PATH) == expected,
+        "{LOCALES_PATH} is stale (a catalog was added or renamed): run `cargo xtask schema`"
+    );
+    assert!(expected.contains(r#"code: "en", name: "English""#));
 }
 
 /// The cells of the README's URL-parameter table row for `name`.

@@ -1,11 +1,42 @@
-// Main page: URL state, embed mode and the embed code around one mount()ed widget.
+// Main page: the language, URL state, embed mode and the embed code around one
+// mount()ed widget.
 //
 // Rule: nothing from the URL ever becomes HTML. Every value is validated before
-// it reaches the widget (js/url.js); messages are written with textContent.
+// it reaches the widget (js/url.js); messages are written with textContent, and the
+// page's own words come from the catalog through text.html (escaped).
 import { mount } from "./widget.js";
+import { chooseLocale } from "./js/locale.js";
+import { LOCALES } from "./js/locales.js";
 import { DEFAULTS } from "./js/params.js";
-import { english as text, escapeHtml } from "./js/text.js";
-import { queryFor, readUrl } from "./js/url.js";
+import { escapeHtml, loadText } from "./js/text.js";
+import { queryFor, readUrl, urlLocale } from "./js/url.js";
+
+/** Ignored URL parameters listed one by one; the rest are counted. */
+const MAX_LISTED = 20;
+
+// ----- the language: ?locale=, then the browser's languages, then English -----
+const chosen = chooseLocale({ url: urlLocale(window.location.search), languages: navigator.languages || [] });
+const text = await loadText(chosen.code).catch(() => loadText("en"));
+document.documentElement.lang = text.code;
+for (const el of document.querySelectorAll("[data-text]")) {
+  if (text.has(el.dataset.text)) el.innerHTML = text.html(el.dataset.text); // escaped catalog text
+}
+const picker = document.querySelector('[data-action="locale"]');
+if (picker) {
+  picker.replaceChildren(...LOCALES.map(({ code, name }) => {
+    const o = document.createElement("option");
+    o.value = code;
+    o.textContent = name;
+    o.lang = code;
+    return o;
+  }));
+  picker.value = text.code;
+  picker.addEventListener("change", () => {
+    // A new language is a new page: the URL holds the state and now the choice.
+    const q = new URLSearchParams(queryFor(current, { embed, charts, locale: picker.value }));
+    window.location.assign(`${window.location.pathname}?${q}${window.location.hash}`);
+  });
+}
 
 function showIgnored(items) {
   const box = document.getElementById("app-alert");
@@ -15,9 +46,11 @@ function showIgnored(items) {
   strong.textContent = text.t("url.ignored.title");
   p.append(strong, text.t("url.ignored.text"));
   const ul = document.createElement("ul");
-  for (const item of items) {
+  const listed = items.slice(0, MAX_LISTED);
+  if (items.length > MAX_LISTED) listed.push(text.t("url.more", { n: items.length - MAX_LISTED }));
+  for (const item of listed) {
     const li = document.createElement("li");
-    li.textContent = item;
+    li.textContent = text.num(item);
     ul.append(li);
   }
   const b = document.createElement("button");
@@ -34,6 +67,8 @@ function showIgnored(items) {
 
 const url = readUrl(window.location.search, text);
 const { embed, charts } = url;
+// The URL keeps a language that was asked for (by the URL or the picker).
+const locale = chosen.from === "url" ? text.code : null;
 document.documentElement.classList.toggle("embed", embed);
 if (url.ignored.length) showIgnored(url.ignored);
 
@@ -42,7 +77,7 @@ let urlTimer = 0;
 
 function writeUrl() {
   try {
-    const query = queryFor(current, { embed, charts });
+    const query = queryFor(current, { embed, charts, locale });
     if (`?${query}` !== window.location.search) {
       history.replaceState(history.state, "", `${window.location.pathname}?${query}${window.location.hash}`);
     }
@@ -54,7 +89,7 @@ function writeUrl() {
 // ----- embed code -----
 function embedSnippet() {
   const src = new URL(window.location.pathname, window.location.origin);
-  src.search = queryFor(current, { embed: true, charts });
+  src.search = queryFor(current, { embed: true, charts, locale });
   return `<iframe src="${escapeHtml(src.href)}" width="100%" height="900" ` +
     `title="${escapeHtml(text.t("embed.title"))}" loading="lazy" style="border:0"></iframe>`;
 }
@@ -92,6 +127,7 @@ document.querySelector('[data-action="copy-embed"]')?.addEventListener("click", 
 const root = document.querySelector("[data-widget-root]");
 const handle = mount(root, {
   ...current,
+  locale: text.code,
   ...(charts ? { charts } : {}),
   onChange({ params }) {
     current = { ...params };

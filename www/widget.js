@@ -21,7 +21,8 @@ import {
 import { Probe } from "./js/probe.js";
 import { liveSummary, updateDescriptions, updateReadouts, updateTable } from "./js/readouts.js";
 import { Surface } from "./js/surface.js";
-import { english } from "./js/text.js";
+import { chooseLocale } from "./js/locale.js";
+import { english, loadText } from "./js/text.js";
 import { ensureStylesheet, loadWasm } from "./js/wasm.js";
 
 export { CHARTS, DEFAULTS, FLAGS, PARAM_NAMES };
@@ -29,21 +30,29 @@ export { CHARTS, DEFAULTS, FLAGS, PARAM_NAMES };
 const stateOf = (s) => Object.fromEntries([...PARAM_NAMES, ...FLAGS].map((n) => [n, FLAGS.includes(n) ? Boolean(s[n]) : s[n]]));
 
 class Instance {
-  constructor(element, { values, charts, onChange, text }) {
+  constructor(element, { values, charts, onChange, locale }) {
     this.scope = new Scope(element);
     this.root = element;
-    this.text = text;
+    this.text = null;
     this.charts = charts;
     this.onChange = onChange;
     this.state = { ...DEFAULTS, ...values };
     this.lastGood = { ...this.state };
     this.result = null;
     this.widget = null;
+    this.controls = null;
     this.paramsDirty = true;
     this.ready = new Promise((ok) => {
       this.readyResolve = ok;
     });
-    this.build();
+    this.root.classList.add("pw");
+    this.root.dataset.state = "loading";
+    // The catalog first (English is built in; another language is one import), then the DOM.
+    loadText(locale).catch(() => english).then((text) => {
+      if (this.destroyed) return;
+      this.text = text;
+      this.build();
+    });
   }
 
   get destroyed() {
@@ -53,8 +62,7 @@ class Instance {
   build() {
     const { scope, text } = this;
     ensureStylesheet();
-    this.root.classList.add("pw");
-    this.root.dataset.state = "loading";
+    this.root.lang = text.code;
     const tpl = document.createElement("template");
     tpl.innerHTML = widgetMarkup((n) => scope.id(n), this.charts, text);
     this.root.replaceChildren(tpl.content);
@@ -70,7 +78,7 @@ class Instance {
       },
       exportCsv: () => this.exporter.csv(),
       exportPng: (chart) => this.exporter.png(chart, this.canvases[chart]),
-      tableOpened: () => updateTable(scope, this.widget),
+      tableOpened: () => updateTable(scope, text, this.widget),
     });
     this.surface = new Surface(scope, this.canvases, {
       frame: ({ resized }) => this.frame(resized),
@@ -123,6 +131,7 @@ class Instance {
     }
     this.root.replaceChildren();
     this.root.classList.remove("pw");
+    this.root.removeAttribute("lang");
     delete this.root.dataset.state;
   }
 
@@ -134,6 +143,10 @@ class Instance {
 
   /** Apply a set of valid values (from a preset, reset, set(), …) and redraw. */
   applyValues(values) {
+    if (!this.controls) {
+      Object.assign(this.state, values); // not built yet: the first draw uses them
+      return;
+    }
     for (const [name, v] of Object.entries(values)) {
       this.state[name] = v;
       if (PARAM[name]) this.messages.field(name, null);
@@ -194,18 +207,18 @@ class Instance {
       this.reportCalcError(e);
       Object.assign(this.state, this.lastGood);
       const active = document.activeElement;
-      this.controls.sync(active && active.type === "number" && this.root.contains(active) ? active : null);
+      this.controls.sync(active && active.type === "text" && this.root.contains(active) ? active : null);
       return;
     }
     this.result = r;
     this.lastGood = { ...params };
     const { scope, text } = this;
     this.messages.alert("calc", null);
-    updateReadouts(scope, r, this.state.k);
+    updateReadouts(scope, text, r, this.state.k);
     updateDescriptions(scope, text, this.charts, r, r && r.params ? r.params : this.lastGood, this.lastGood);
     this.controls.syncPresets();
     this.probe.relaunch(params.theta0);
-    updateTable(scope, this.widget);
+    updateTable(scope, text, this.widget);
     this.messages.announce(() => this.result && liveSummary(text, this.result));
     this.root.dataset.state = "ready";
     const detail = { params: { ...this.lastGood }, result: r };
@@ -226,8 +239,10 @@ class Instance {
 /**
  * Build a widget inside `element`.
  *
- * options: {v0, theta0, k, g, vacuum, compare, charts, onChange}
+ * options: {v0, theta0, k, g, h0, vacuum, compare, charts, locale, onChange}
  *   charts    subset of CHARTS (default: all)
+ *   locale    a language of js/locales.js ("ru", "de-AT", …); an unknown one is
+ *             ignored and the browser's languages decide, then English
  *   onChange  called with {params, result} after every successful recompute
  *             (the element also receives a "projectile-change" CustomEvent)
  *
@@ -242,12 +257,14 @@ class Instance {
 export function mount(element, options = {}) {
   if (!element || typeof element.appendChild !== "function") throw new TypeError("mount: element must be a DOM element");
   if (element.classList.contains("pw")) throw new Error("mount: this element already holds a widget; destroy() it first");
-  const text = english;
-  const values = validateParams(options, text, ["charts", "onChange"]);
+  const text = english; // API errors are thrown at once, in English
+  const values = validateParams(options, text, ["charts", "onChange", "locale"]);
   const charts = validateCharts(options.charts, text);
-  const inst = new Instance(element, { values, charts, onChange: options.onChange, text });
+  const { code } = chooseLocale({ option: options.locale, languages: navigator.languages || [] });
+  const inst = new Instance(element, { values, charts, onChange: options.onChange, locale: code });
   return Object.freeze({
     element,
+    locale: code,
     ready: inst.ready,
     set(params) {
       if (inst.destroyed) throw new Error("set: the widget was destroyed");

@@ -43,6 +43,7 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, input: &Input) ->
     let mut chart = axes(
         &area,
         style,
+        text,
         narrow,
         (xr, yr.clone()),
         (text.get("chart.axis.theta"), text.get("chart.axis.f")),

@@ -260,6 +260,7 @@ pub fn clip_below(points: &[(f64, f64)], floor: f64) -> Vec<(f64, f64)> {
 pub fn axes<'a, DB: DrawingBackend + 'a>(
     area: &'a DrawingArea<DB, Shift>,
     style: &Style,
+    text: &text::Text,
     narrow: bool,
     (xr, yr): (Range<f64>, Range<f64>),
     (x_desc, y_desc): (&str, &str),
@@ -269,7 +270,7 @@ pub fn axes<'a, DB: DrawingBackend + 'a>(
         .x_label_area_size(style.px(if narrow { 34.0 } else { 40.0 }))
         .y_label_area_size(style.px(if narrow { 44.0 } else { 56.0 }))
         .build_cartesian_2d(xr, yr)?;
-    let fmt = |v: &f64| short(*v);
+    let fmt = |v: &f64| text.decimal(short(*v));
     chart
         .configure_mesh()
         .x_desc(x_desc)

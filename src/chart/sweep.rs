@@ -49,6 +49,7 @@ pub fn draw<DB: DrawingBackend>(
     let mut chart = axes(
         &area,
         style,
+        text,
         narrow,
         (0.0..90.0, padded(lo, hi, 0.06)),
         (text.get("chart.axis.theta0"), text.get("chart.axis.xas")),

@@ -106,7 +106,11 @@ impl Text {
 
     /// `x` with `decimals` decimals and the catalog's decimal separator.
     pub fn num(&self, x: f64, decimals: usize) -> String {
-        let s = format!("{x:.decimals$}");
+        self.decimal(format!("{x:.decimals$}"))
+    }
+
+    /// A formatted number with its decimal point as the catalog's separator.
+    pub fn decimal(&self, s: String) -> String {
         match (self.entry("number.decimal"), s.find('.')) {
             (Some(sep), Some(dot)) if sep != "." => [&s[..dot], sep, &s[dot + 1..]].concat(),
             _ => s,
@@ -129,14 +133,20 @@ impl Text {
     /// A message if the object cannot be found or parsed.
     #[cfg(not(target_arch = "wasm32"))]
     pub fn from_module(source: &str) -> Result<Text, String> {
-        let start = source
-            .find("export default")
-            .and_then(|i| source[i..].find('{').map(|j| i + j))
-            .ok_or("no `export default {` in the catalog")?;
-        let end = source.rfind('}').ok_or("no closing `}` in the catalog")?;
-        let all: HashMap<String, String> =
-            serde_json::from_str(&source[start..=end]).map_err(|e| e.to_string())?;
+        let all = catalog_object(source)?;
         Ok(Text::from_lookup(|k| all.get(k).cloned()))
+    }
+
+    /// A catalog module (`www/i18n/<locale>.js`, read at run time): the
+    /// figures can be drawn in any language.
+    ///
+    /// # Errors
+    /// A message if the file cannot be read or parsed.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn from_file(path: &std::path::Path) -> Result<Text, String> {
+        let source =
+            std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        Text::from_module(&source)
     }
 
     /// The English catalog, `www/i18n/en.js`, compiled in (native builds only:
@@ -145,6 +155,23 @@ impl Text {
     pub fn english() -> Text {
         Text::from_module(include_str!("../../www/i18n/en.js")).unwrap_or_default()
     }
+}
+
+/// Every entry of a catalog module's `export default {...}` (strict JSON).
+#[cfg(not(target_arch = "wasm32"))]
+fn catalog_object(source: &str) -> Result<HashMap<String, String>, String> {
+    let start = source
+        .find("export default")
+        .and_then(|i| source[i..].find('{').map(|j| i + j))
+        .ok_or("no `export default {` in the catalog")?;
+    let end = source.rfind('}').ok_or("no closing `}` in the catalog")?;
+    serde_json::from_str(&source[start..=end]).map_err(|e| e.to_string())
+}
+
+/// One entry of a catalog module, if it parses and has the key.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn catalog_entry(source: &str, key: &str) -> Option<String> {
+    catalog_object(source).ok()?.remove(key)
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]

@@ -131,6 +131,7 @@ pub fn draw<DB: DrawingBackend>(
     let mut chart = axes(
         &area,
         style,
+        text,
         narrow,
         (xr.clone(), yr.clone()),
         (text.get("chart.axis.x"), text.get("chart.axis.y")),

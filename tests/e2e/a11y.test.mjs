@@ -76,7 +76,7 @@ for (const scheme of ["light", "dark"]) {
     assert.ok(c.length >= 14, JSON.stringify(c));
     for (const { sel, ratio } of c) assert.ok(ratio >= 4.5, `${sel}: ${ratio}:1`);
     // field errors too
-    await page.fill("input[type=number][name=v0]", "-5");
+    await page.fill("input[type=text][name=v0]", "-5");
     const err = await page.$eval('[data-error="v0"]', (el) => [getComputedStyle(el).color, getComputedStyle(el).backgroundColor]);
     assert.notEqual(err[0], err[1]);
   }));
@@ -98,7 +98,7 @@ test("data table view: about 25 rows × 8 numeric columns from the RK4 trajector
     for (const c of row) assert.match(c, /^-?\d+(\.\d+)?$/, `cell ${c}`);
   }
   assert.deepEqual(r1[0].slice(0, 5), ["0.000", "0.000", "0.000", "120.0", "45.00"]);
-  await page.fill("input[type=number][name=v0]", "60");
+  await page.fill("input[type=text][name=v0]", "60");
   await page.waitForFunction(() => document.querySelector("[data-points] tr td:nth-child(4)").textContent === "60.00");
   assert.notDeepEqual(await rows(), r1);
   assert.equal(await table.locator("caption").count(), 1);
@@ -109,7 +109,7 @@ test("screen-reader text: slider valuetext with units, debounced polite summary,
   assert.deepEqual(vt, ["120 metres per second", "45 degrees",
     "0.000625 seconds squared per metre squared, terminal speed 40.0 metres per second", "9.81 metres per second squared",
     "0 metres"]);
-  const labels = await page.$$eval("[data-controls] input[type=number]", (els) => els.map((e) => e.labels[0].textContent.replace(/\s+/g, " ").trim()));
+  const labels = await page.$$eval("[data-controls] input[type=text]", (els) => els.map((e) => e.labels[0].textContent.replace(/\s+/g, " ").trim()));
   assert.deepEqual(labels, ["Launch speed V0 in m/s", "Launch angle θ0 in degrees", "Drag factor k in s²/m²", "Gravity g in m/s²",
     "Launch height h0 in m"]);
   await page.waitForFunction(() => document.querySelector("[data-live]").textContent.includes("293.9"));

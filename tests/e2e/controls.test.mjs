@@ -16,7 +16,7 @@ test("keyboard: ArrowRight on the theta0 slider changes field, readouts, every c
   const pixelsBefore = await canvasHashes(page);
   await page.focus("input[type=range][name=theta0]");
   for (let i = 0; i < 4; i++) await page.keyboard.press("ArrowRight");
-  const field = await page.inputValue("input[type=number][name=theta0]");
+  const field = await page.inputValue("input[type=text][name=theta0]");
   assert.ok(Number(field) > 45, `theta0 field ${field}`);
   await page.waitForFunction((v) => new URLSearchParams(location.search).get("theta0") === v, field);
   const after = await allReadouts(page);
@@ -50,14 +50,14 @@ test("keyboard: Tab reaches every control, with a visible focus ring", () => wit
   // a preset from the keyboard
   await page.focus('[data-preset="badminton"]');
   await page.keyboard.press("Enter");
-  assert.equal(await page.inputValue("input[type=number][name=k]"), "0.022");
+  assert.equal(await page.inputValue("input[type=text][name=k]"), "0.022");
   assert.equal(await page.getAttribute('[data-preset="badminton"]', "aria-pressed"), "true");
 }));
 
 const BAD = ["-5", "0", "1e400", "", "abc", "301"];
 test(`bad number input (${BAD.map((b) => JSON.stringify(b)).join(", ")}) shows an alert and keeps the readouts`, () => withPage(env, { path: "" }, async ({ page }) => {
   const before = await allReadouts(page);
-  const field = page.locator("input[type=number][name=v0]");
+  const field = page.locator("input[type=text][name=v0]");
   const alert = page.locator('[data-error="v0"][role="alert"]');
   for (const bad of BAD) {
     if (bad === "abc") {
@@ -94,7 +94,7 @@ test("theta0, k and g: -5, 0, 1e400, abc, empty and too large each show an alert
   const img = () => page.$eval("canvas[data-chart=trajectory]", (c) => c.toDataURL());
   const pixels = await img();
   for (const [name, [lo, hi]] of Object.entries(RANGES)) {
-    const field = page.locator(`input[type=number][name=${name}]`);
+    const field = page.locator(`input[type=text][name=${name}]`);
     const alert = page.locator(`[data-error="${name}"][role="alert"]`);
     for (const bad of ["-5", "0", "1e400", "abc", "", name === "k" ? "1e9" : "1000"]) {
       if (bad === "abc") {
@@ -120,11 +120,11 @@ test("theta0, k and g: -5, 0, 1e400, abc, empty and too large each show an alert
 test("k slider is logarithmic; field and terminal speed follow it", () => withPage(env, { path: "" }, async ({ page }) => {
   await page.focus("input[type=range][name=k]");
   await page.keyboard.press("End");
-  assert.equal(await page.inputValue("input[type=number][name=k]"), "0.1");
+  assert.equal(await page.inputValue("input[type=text][name=k]"), "0.1");
   await page.keyboard.press("Home");
-  assert.equal(await page.inputValue("input[type=number][name=k]"), "0.00001");
+  assert.equal(await page.inputValue("input[type=text][name=k]"), "0.00001");
   assert.equal(await page.textContent('[data-readout="vterm"]'), "316.2");
-  await page.fill("input[type=number][name=k]", "0.01");
+  await page.fill("input[type=text][name=k]", "0.01");
   assert.equal(await page.inputValue("input[type=range][name=k]"), "-2");
   assert.equal(await page.textContent('[data-readout="vterm"]'), "10.0");
 }));
@@ -132,16 +132,16 @@ test("k slider is logarithmic; field and terminal speed follow it", () => withPa
 test("presets, gravity presets, overlays and reset", () => withPage(env, { path: "" }, async ({ page }) => {
   await page.click('[data-preset="tennis"]');
   await page.click('[data-gravity="mars"]');
-  assert.equal(await page.inputValue("input[type=number][name=k]"), "0.002");
-  assert.equal(await page.inputValue("input[type=number][name=v0]"), "70");
-  assert.equal(await page.inputValue("input[type=number][name=g]"), "3.71");
+  assert.equal(await page.inputValue("input[type=text][name=k]"), "0.002");
+  assert.equal(await page.inputValue("input[type=text][name=v0]"), "70");
+  assert.equal(await page.inputValue("input[type=text][name=g]"), "3.71");
   await page.waitForFunction(() => document.querySelector('[data-readout="asymptote.analytic"]').textContent !== "293.9");
   await page.check("input[type=checkbox][name=vacuum]");
   await page.check("input[type=checkbox][name=compare]");
   await page.waitForFunction(() => /vacuum/.test(document.querySelector('[data-desc="trajectory"]').textContent));
   await page.click("[data-action=reset]");
   for (const [name, value] of Object.entries({ v0: "120", theta0: "45", k: "0.000625", g: "9.81" })) {
-    assert.equal(await page.inputValue(`input[type=number][name=${name}]`), value, name);
+    assert.equal(await page.inputValue(`input[type=text][name=${name}]`), value, name);
   }
   assert.equal(await page.isChecked("input[type=checkbox][name=vacuum]"), false);
   await page.waitForFunction(() => document.querySelector('[data-readout="asymptote.analytic"]').textContent === "293.9");
@@ -174,7 +174,7 @@ test("slider drags are coalesced into animation frames", () => withPage(env, { p
   });
   assert.equal(seen.afterEvents, seen.initial, "nothing recomputed inside the input handlers");
   assert.notEqual(seen.afterFrames, seen.initial, "recomputed in the next frame");
-  assert.equal(await page.inputValue("input[type=number][name=v0]"), "149");
+  assert.equal(await page.inputValue("input[type=text][name=v0]"), "149");
 }));
 
 test("errors thrown by the widget show in the alert area; the last valid state stays", () => withPage(env, { before: ({ page }) => useStub(page), path: "" }, async ({ page }) => {
@@ -184,7 +184,7 @@ test("errors thrown by the widget show in the alert area; the last valid state s
   assert.equal(await readout(page, "asymptote.formula12"), "—");
   assert.equal(await readout(page, "working.alpha1"), "—");
 
-  await page.fill("input[type=number][name=v0]", "250");
+  await page.fill("input[type=text][name=v0]", "250");
   const alert = page.locator('.pw [data-alert][role="alert"]');
   await alert.waitFor({ state: "visible" });
   assert.match(await alert.textContent(), /boom/);
@@ -192,13 +192,13 @@ test("errors thrown by the widget show in the alert area; the last valid state s
   assert.equal(await page.inputValue("input[type=range][name=v0]"), "120");
 
   // an Error naming a parameter goes next to that parameter
-  await page.fill("input[type=number][name=theta0]", "89.5");
+  await page.fill("input[type=text][name=theta0]", "89.5");
   await page.locator('[data-error="theta0"]').waitFor({ state: "visible" });
   assert.match(await page.textContent('[data-error="theta0"]'), /theta0 must be in \(0, 90\)/);
 
   // recovery
-  await page.fill("input[type=number][name=theta0]", "45");
-  await page.fill("input[type=number][name=v0]", "100");
+  await page.fill("input[type=text][name=theta0]", "45");
+  await page.fill("input[type=text][name=v0]", "100");
   await page.waitForFunction(() => document.querySelector('[data-readout="asymptote.analytic"]').textContent === "100.0");
   assert.equal(await alert.isVisible(), false);
 }));

@@ -34,7 +34,7 @@ for (const width of [360, 320]) {
     assert.equal(v.charts, 4, "four charts");
     assert.ok(v.scrollWidth <= width, `scrollWidth ${v.scrollWidth} > ${width}`);
     assert.deepEqual(v.overflowing, [], "nothing sticks out to the right");
-    assert.equal(await page.inputValue("input[type=number][name=v0]"), "80");
+    assert.equal(await page.inputValue("input[type=text][name=v0]"), "80");
     // still interactive, and the URL keeps embed=1
     await page.focus("input[type=range][name=theta0]");
     await page.keyboard.press("ArrowRight");
@@ -68,14 +68,14 @@ test("Copy embed code: an iframe snippet for the current state, copied to the cl
   assert.match(await page.textContent("#embed-status"), /copied/i);
   assert.equal(await page.evaluate(() => navigator.clipboard.readText()), code);
   // the snippet follows later changes
-  await page.fill("input[type=number][name=v0]", "90");
+  await page.fill("input[type=text][name=v0]", "90");
   await page.waitForFunction(() => document.querySelector("textarea[name=embed-code]").value.includes("v0=90"));
   // the snippet's page loads in embed mode with that state
   const src2 = (await box.inputValue()).match(/src="([^"]+)"/)[1].replace(/&amp;/g, "&");
   await page.goto(src2);
   await page.waitForSelector('html[data-app="ready"]');
   assert.equal(await page.evaluate(() => document.documentElement.classList.contains("embed")), true);
-  assert.equal(await page.inputValue("input[type=number][name=v0]"), "90");
+  assert.equal(await page.inputValue("input[type=text][name=v0]"), "90");
   assert.equal(await page.isChecked("input[type=checkbox][name=vacuum]"), true);
 }));
 

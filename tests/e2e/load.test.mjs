@@ -18,7 +18,7 @@ test("default load draws four non-blank canvases and the Figure 4 asymptote", ()
   assert.ok((await readout(page, "asymptote.exact")).includes("294.7"));
   // defaults in the controls
   for (const [name, value] of Object.entries({ v0: "120", theta0: "45", k: "0.000625", g: "9.81" })) {
-    assert.equal(await page.inputValue(`input[type=number][name=${name}]`), value, name);
+    assert.equal(await page.inputValue(`input[type=text][name=${name}]`), value, name);
   }
   assert.equal(await page.textContent('[data-readout="vterm"]'), "40.0");
 }));

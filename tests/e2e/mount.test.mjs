@@ -29,8 +29,8 @@ test("two widgets: own charts, unique ids, labels that resolve inside each widge
   assert.ok(info.nrefs >= 40, `${info.nrefs} references checked`);
   assert.deepEqual(info.a, ["trajectory", "angle"]);
   assert.deepEqual(info.b, ["trajectory", "sweep"]);
-  assert.equal(await page.inputValue("[data-example=a] input[type=number][name=k]"), "0.000625");
-  assert.equal(await page.inputValue("[data-example=b] input[type=number][name=k]"), "0.022");
+  assert.equal(await page.inputValue("[data-example=a] input[type=text][name=k]"), "0.000625");
+  assert.equal(await page.inputValue("[data-example=b] input[type=text][name=k]"), "0.022");
   assert.ok((await page.textContent('[data-example=a] [data-readout="asymptote.analytic"]')).includes("293.9"));
 }));
 
@@ -41,16 +41,16 @@ test("changing one widget (keyboard, field, preset) leaves the other alone", () 
   const bImg = await bPixels();
   await page.focus("[data-example=a] input[type=range][name=theta0]");
   for (let i = 0; i < 5; i++) await page.keyboard.press("ArrowRight");
-  await page.fill("[data-example=a] input[type=number][name=v0]", "90");
+  await page.fill("[data-example=a] input[type=text][name=v0]", "90");
   await page.click('[data-example=a] [data-gravity="moon"]');
   await page.waitForFunction((a) => Array.from(document.querySelectorAll("[data-example=a] [data-readout]")).map((e) => e.textContent).join("|") !== a, a0);
   await page.waitForTimeout(100);
   assert.equal(await readouts(page, "b"), b0, "B's readouts unchanged");
   assert.equal(await bPixels(), bImg, "B's chart unchanged");
-  assert.equal(await page.inputValue("[data-example=b] input[type=number][name=v0]"), "117");
-  assert.equal(await page.inputValue("[data-example=b] input[type=number][name=g]"), "9.81");
+  assert.equal(await page.inputValue("[data-example=b] input[type=text][name=v0]"), "117");
+  assert.equal(await page.inputValue("[data-example=b] input[type=text][name=g]"), "9.81");
   // a bad value in B shows B's alert only
-  await page.fill("[data-example=b] input[type=number][name=g]", "-5");
+  await page.fill("[data-example=b] input[type=text][name=g]", "-5");
   assert.equal(await page.locator('[data-example=b] [data-error="g"]').isVisible(), true);
   assert.equal(await page.locator('[data-example=a] [data-error="g"]').isVisible(), false);
   // probes are independent too
@@ -67,7 +67,7 @@ test("handle API: get(), set() validates and redraws, destroy() cleans up", () =
     a.set({ theta0: 60, compare: true });
     await new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
     out.afterSet = a.get();
-    out.field = document.querySelector("[data-example=a] input[type=number][name=theta0]").value;
+    out.field = document.querySelector("[data-example=a] input[type=text][name=theta0]").value;
     out.bAfter = b.get();
     const errors = [];
     for (const bad of [{ v0: -5 }, { k: 1e9 }, { g: NaN }, { theta0: "45" }, { speed: 3 }, { vacuum: "yes" }]) {

@@ -102,7 +102,7 @@ test("the probe follows parameter changes and never shows NaN", () => withPage(e
   // lower theta0 below the probe angle: the probe is clamped to the launch
   await page.focus("input[type=range][name=probe]");
   await page.keyboard.press("Home"); // rtl slider: Home = max = theta0 ... either end is fine
-  await page.fill("input[type=number][name=theta0]", "10");
+  await page.fill("input[type=text][name=theta0]", "10");
   await page.waitForFunction(() => document.querySelector("input[type=range][name=probe]").max === "10");
   const r = await probeReadout(page);
   assertFilled(r);

@@ -52,7 +52,7 @@ await shot("probe", {
 await shot("alert", {
   path: "?theta0=%3Cimg%20src%3Dx%20onerror%3Dalert(1)%3E&k=1e9&g=NaN&view=%22%3E%3Cscript%3Ealert(1)%3C%2Fscript%3E",
   act: async (page) => {
-    await page.fill("input[type=number][name=v0]", "-5");
+    await page.fill("input[type=text][name=v0]", "-5");
   },
   clip: async (page) => ({ x: 0, y: 0, width: 1280, height: 900 }),
 });

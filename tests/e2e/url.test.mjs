@@ -7,10 +7,10 @@ import { PARAM_NAMES } from "../../www/js/params.js";
 const env = useEnv();
 
 test("?v0=55&theta0=30&k=0.000625 sets the fields and sliders", () => withPage(env, { path: "?v0=55&theta0=30&k=0.000625" }, async ({ page }) => {
-  assert.equal(await page.inputValue("input[type=number][name=v0]"), "55");
-  assert.equal(await page.inputValue("input[type=number][name=theta0]"), "30");
-  assert.equal(await page.inputValue("input[type=number][name=k]"), "0.000625");
-  assert.equal(await page.inputValue("input[type=number][name=g]"), "9.81");
+  assert.equal(await page.inputValue("input[type=text][name=v0]"), "55");
+  assert.equal(await page.inputValue("input[type=text][name=theta0]"), "30");
+  assert.equal(await page.inputValue("input[type=text][name=k]"), "0.000625");
+  assert.equal(await page.inputValue("input[type=text][name=g]"), "9.81");
   assert.equal(await page.inputValue("input[type=range][name=v0]"), "55");
   assert.equal(await page.inputValue("input[type=range][name=theta0]"), "30");
   // `cargo run --example solve -- 55 30 0.000625 9.81`: x_as 225.5 by (11), 225.6 by RK4 and exact.
@@ -58,7 +58,7 @@ test("hostile URL parameters: no dialog, no injected element, alert lists them, 
   const body = await page.innerText("body");
   assert.ok(!/NaN|Infinity|undefined/.test(body.replace("g: not a number", "")), "no NaN/Infinity/undefined shown");
   for (const [name, value] of Object.entries({ v0: "120", theta0: "45", k: "0.000625", g: "9.81" })) {
-    assert.equal(await page.inputValue(`input[type=number][name=${name}]`), value, name);
+    assert.equal(await page.inputValue(`input[type=text][name=${name}]`), value, name);
   }
   assert.ok((await readout(page, "asymptote.analytic")).includes("293.9"));
   // the address bar is cleaned to the state actually used
@@ -82,7 +82,7 @@ test("out-of-domain values fall back individually", () => withPage(env, { path: 
   for (const name of ["v0", "theta0", "k", "g"]) assert.ok(text.includes(name), text);
   assert.ok(!text.includes("vacuum"), "valid flag not listed");
   assert.equal(await page.isChecked("input[type=checkbox][name=vacuum]"), true);
-  assert.equal(await page.inputValue("input[type=number][name=v0]"), "120");
+  assert.equal(await page.inputValue("input[type=text][name=v0]"), "120");
 }));
 
 test("URL follows the state via replaceState", () => withPage(env, { path: "?v0=55" }, async ({ page }) => {
@@ -97,12 +97,12 @@ test("URL follows the state via replaceState", () => withPage(env, { path: "?v0=
   // reloading reproduces the state
   await page.reload();
   await page.waitForSelector('html[data-app="ready"]');
-  assert.equal(await page.inputValue("input[type=number][name=v0]"), "70");
+  assert.equal(await page.inputValue("input[type=text][name=v0]"), "70");
   assert.equal(await page.isChecked("input[type=checkbox][name=compare]"), true);
 }));
 
 test("h0 launches from a height: farther and later than from the ground, cliff and ground drawn", () => withPage(env, { path: "?h0=100" }, async ({ page }) => {
-  assert.equal(await page.inputValue("input[type=number][name=h0]"), "100");
+  assert.equal(await page.inputValue("input[type=text][name=h0]"), "100");
   assert.equal(await page.inputValue("input[type=range][name=h0]"), "100");
   const num = async (key) => Number(await readout(page, key));
   const [l, t, th] = [await num("impact.exact.x"), await num("impact.exact.t"), await num("impact.exact.theta")];
@@ -114,12 +114,12 @@ test("h0 launches from a height: farther and later than from the ground, cliff a
   assert.equal(await readout(page, "asymptote.exact"), "294.7", "the asymptote does not depend on h0");
   assert.match(await page.textContent('[data-desc="trajectory"]'), /from 100 m above the ground/);
   const before = await canvasHashes(page);
-  await page.fill("input[type=number][name=h0]", "0");
+  await page.fill("input[type=text][name=h0]", "0");
   await page.waitForFunction(() => document.querySelector('[data-readout="impact.exact.x"]').textContent === "252.5");
   assert.ok(await num("impact.exact.t") < t && await num("impact.exact.x") < l);
   const after = await canvasHashes(page);
   assert.notEqual(after.trajectory, before.trajectory, "the trajectory chart redraws without the cliff");
   assert.equal(after.sweep, before.sweep, "x_as(theta0) does not depend on h0");
-  await page.fill("input[type=number][name=h0]", "-1");
+  await page.fill("input[type=text][name=h0]", "-1");
   assert.match(await page.textContent('[data-error="h0"]'), /^h0 must be between 0 and 1000 m, got -1\.$/);
 }));

@@ -82,3 +82,23 @@ test("a key missing from a catalog falls back to English, then to the key itself
   assert.equal(text.t("no.such.key"), "no.such.key");
   assert.equal(text.has("no.such.key"), false);
 });
+
+test("num() writes the decimal comma only inside numbers", async () => {
+  const { default: de } = await import("../../www/i18n/de.js");
+  const text = makeText(de, en, "de");
+  assert.equal(text.decimal, ",");
+  assert.equal(text.num("L = 252.5 m. Fertig. -0.28 % and 1.2e-3"), "L = 252,5 m. Fertig. -0,28 % and 1,2e-3");
+  assert.equal(makeText(en).num("252.5 m."), "252.5 m.");
+});
+
+test("index.html shows the English catalog's words where it names a key", () => {
+  const html = readFileSync(join(ROOT, "www/index.html"), "utf8");
+  const english = makeText(en);
+  const norm = (s) => s.replace(/\s+/g, " ").replace(/&#39;/g, "'").replace(/&quot;/g, '"').trim();
+  const found = [...html.matchAll(/<(\w+)[^>]*\bdata-text="([\w.]+)"[^>]*>([\s\S]*?)<\/\1>/g)];
+  assert.ok(found.length >= 10, `${found.length} elements`);
+  for (const [, , key, inner] of found) {
+    assert.ok(key in en, `index.html names ${key}, which en.js lacks`);
+    assert.equal(norm(inner), norm(english.html(key).replace(/'/g, "&#39;")), `index.html's ${key} differs from en.js`);
+  }
+});

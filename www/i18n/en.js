@@ -5,6 +5,19 @@
 export default {
   "language.name": "English",
   "number.decimal": ".",
+  "locale.label": "Language",
+
+  "page.title": "Projectile motion with quadratic drag",
+  "page.heading": "Projectile motion with quadratic drag",
+  "page.lede": "Drag the sliders to launch a ball through air with drag force *mgkV*²: the paper's analytic formulas are drawn against a numerical RK4 solution and an exact quadrature.",
+  "page.skip": "Skip to the widget",
+  "page.footer": "Based on P. Chudinov, V. Eltyshev and Yu. Barykin, “Analytical construction of the projectile motion trajectory in midair”, Department of Engineering, Perm State Agro-Technological University. Drag force *R* = *mgkV*², *k* = 1/*V*_{term}²: the quadratic law the paper assumes holds for Reynolds numbers 10³ < Re < 2·10⁵; without the ball's size the page cannot check that.",
+  "page.footer.api": "Course pages can also load the widget with `import { mount } from \"widget.js\"`: see",
+  "page.footer.example": "two widgets on one page",
+  "share.heading": "Share and embed",
+  "share.text": "The address bar always holds the current launch, so the link can be shared as it is. To show the widget on a course page, copy the embed code: it loads the charts and controls for the current launch in an `<iframe>`.",
+  "share.button": "Copy embed code",
+  "share.label": "Embed code for the current launch",
 
   "unit.m": "m",
   "unit.m.words": "m",
@@ -222,6 +235,8 @@ export default {
   "url.embed": "embed: expected 1 or 0",
   "url.charts": "charts: expected a comma-separated subset of {charts}, showing all",
   "url.unknown": "{name}: unknown parameter",
+  "url.locale": "locale: not one of {locales}, ignored",
+  "url.more": "and {n} more",
 
   "embed.copied": "Embed code copied to the clipboard.",
   "embed.select": "The embed code is selected below: press Ctrl+C (⌘C on a Mac) to copy it.",

@@ -23,7 +23,7 @@ export class Controls {
   valueText(name, value) {
     const unit = this.text.t(`unit.${PARAM[name].unit}.spoken`);
     const key = this.text.has(`param.${name}.valuetext`) ? `param.${name}.valuetext` : "param.valuetext";
-    return this.text.t(key, { value: fmtPlain(value), unit, vterm: fmtVterm(value) });
+    return this.text.num(this.text.t(key, { value: fmtPlain(value), unit, vterm: fmtVterm(value) }));
   }
 
   /** Copy the state into the controls. `skipField` is a number field the user is typing in. */
@@ -31,14 +31,14 @@ export class Controls {
     const { scope, state } = this;
     for (const name of PARAM_NAMES) {
       const field = scope.numberField(name);
-      if (field !== skipField) field.value = fmtPlain(state[name]);
+      if (field !== skipField) field.value = this.text.num(fmtPlain(state[name]));
       const s = scope.slider(name);
       s.value = String(sliderValueOf(name, state[name]));
       s.setAttribute("aria-valuetext", this.valueText(name, state[name]));
     }
     for (const name of FLAGS) scope.checkbox(name).checked = Boolean(state[name]);
     const vterm = scope.$('[data-readout="vterm"]');
-    if (vterm) vterm.textContent = fmtVterm(state.k);
+    if (vterm) vterm.textContent = this.text.num(fmtVterm(state.k));
     this.syncPresets();
   }
 
@@ -69,11 +69,8 @@ export class Controls {
       const field = scope.numberField(name);
       field.addEventListener("input", () => {
         const raw = field.value;
-        const value = parseNumber(raw);
-        // Chromium reports unparsable text (e.g. "1e400", "1e") as "" with badInput.
-        const problem = field.validity && field.validity.badInput
-          ? { param: name, reason: "not-a-number" }
-          : checkValue(name, value, raw);
+        const value = parseNumber(raw, this.text.decimal);
+        const problem = checkValue(name, value, raw);
         this.messages.field(name, problem && problemText(problem, this.text));
         if (problem) return; // keep the last valid state drawn
         state[name] = value;
@@ -82,7 +79,7 @@ export class Controls {
       });
       field.addEventListener("change", () => {
         // on commit (Enter / blur) show the canonical form of a valid value
-        if (!field.hasAttribute("aria-invalid")) field.value = fmtPlain(state[name]);
+        if (!field.hasAttribute("aria-invalid")) field.value = this.text.num(fmtPlain(state[name]));
       });
     }
     for (const name of FLAGS) {

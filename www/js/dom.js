@@ -20,8 +20,9 @@ export class Scope {
   id(name) {
     return `${this.uid}-${name}`;
   }
+  /** The typed field of a parameter: `input[name=p]` that is not its slider. */
   numberField(name) {
-    return this.$(`input[type=number][name=${name}]`);
+    return this.$(`input[type=text][name=${name}]`);
   }
   slider(name) {
     return this.$(`input[type=range][name=${name}]`);

@@ -23,7 +23,7 @@ function paramMarkup(id, name, text) {
       <div class="param-head">
         <label for="${id(`${name}-number`)}">${text.html(`param.${name}.label`)} <span class="visually-hidden">${text.html("param.in_unit", { unit: text.t(`unit.${p.unit}.words`) })}</span></label>
         <span class="param-input">
-          <input id="${id(`${name}-number`)}" type="number" name="${name}" min="${fmtPlain(p.page.min)}" max="${fmtPlain(p.page.max)}" step="any" inputmode="decimal" aria-describedby="${describedBy}">
+          <input id="${id(`${name}-number`)}" type="text" name="${name}" inputmode="decimal" autocomplete="off" spellcheck="false" aria-describedby="${describedBy}">
           <span class="unit">${unit}</span>
         </span>
       </div>
@@ -76,7 +76,7 @@ function presetButtons(list, attr, text, label) {
 }
 
 function controlsMarkup(id, text) {
-  const planet = (p) => text.html(`planet.${p.id}`, { g: fmtPlain(p.values.g) });
+  const planet = (p) => text.html(`planet.${p.id}`, { g: text.num(fmtPlain(p.values.g)) });
   return `
     <section class="panel controls" aria-labelledby="${id("controls-heading")}">
       <h2 id="${id("controls-heading")}">${text.html("controls.heading")}</h2>

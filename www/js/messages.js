@@ -15,6 +15,7 @@ export class Messages {
     const field = this.scope.numberField(name);
     if (!box || !field) return;
     if (message) {
+      message = this.text.num(message);
       if (box.textContent !== message) box.textContent = message;
       box.hidden = false;
       field.setAttribute("aria-invalid", "true");
@@ -39,7 +40,7 @@ export class Messages {
       const strong = document.createElement("strong");
       strong.textContent = msg.title;
       p.append(strong);
-      if (msg.text) p.append(" ", msg.text);
+      if (msg.text) p.append(" ", this.text.num(msg.text));
       wrap.append(p);
       if (msg.dismissible) {
         const b = document.createElement("button");
@@ -58,7 +59,7 @@ export class Messages {
     this.scope.cancel(this.liveTimer);
     this.liveTimer = this.scope.later(() => {
       const m = message();
-      if (m) this.scope.$("[data-live]").textContent = m;
+      if (m) this.scope.$("[data-live]").textContent = this.text.num(m);
     }, 500);
   }
 }

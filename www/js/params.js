@@ -18,10 +18,14 @@ export const DEFAULTS = Object.freeze({
 
 const NUMBER_RE = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?$/;
 
-/** Strictly parse a decimal number; returns NaN for anything else. */
-export function parseNumber(text) {
+/**
+ * Strictly parse a decimal number; returns NaN for anything else. With `decimal` ","
+ * (a reader who writes a decimal comma), "0,000625" is read as well as "0.000625".
+ */
+export function parseNumber(text, decimal = ".") {
   if (typeof text !== "string") return NaN;
-  const t = text.trim();
+  let t = text.trim();
+  if (decimal === "," && !t.includes(".")) t = t.replace(/^([+-]?\d*),(\d)/, "$1.$2");
   if (!NUMBER_RE.test(t)) return NaN;
   return Number(t);
 }

@@ -74,18 +74,18 @@ export class Probe {
     const slider = this.scope.slider("probe");
     const ok = p && typeof p === "object";
     const val = (key) => (ok ? getPath(p, key) : undefined);
-    for (const el of panel.querySelectorAll("[data-probe]")) el.textContent = fmtMeasure(val(el.dataset.probe));
-    const theta = fmtAngle(val("theta"));
+    for (const el of panel.querySelectorAll("[data-probe]")) el.textContent = text.num(fmtMeasure(val(el.dataset.probe)));
+    const theta = text.num(fmtAngle(val("theta")));
     panel.querySelector("[data-probe-status]").textContent = ok ? text.t("probe.status", { theta }) : text.t("probe.status_off");
     panel.querySelector("[data-probe-angle]").textContent = ok ? text.t("probe.angle", { theta }) : text.t("probe.angle_off");
     panel.classList.toggle("active", Boolean(ok));
     if (ok) {
       const th = val("theta");
       if (isNum(th) && document.activeElement !== slider) slider.value = String(th);
-      const m = (key) => fmtMeasure(val(key));
+      const m = (key) => text.num(fmtMeasure(val(key)));
       slider.setAttribute("aria-valuetext", text.t("probe.valuetext", { theta, t: m("t"), x: m("x"), y: m("y"), v: m("v") }));
     } else {
-      slider.setAttribute("aria-valuetext", text.t("probe.valuetext_off", { theta: fmtAngle(Number(slider.value)) }));
+      slider.setAttribute("aria-valuetext", text.t("probe.valuetext_off", { theta: text.num(fmtAngle(Number(slider.value))) }));
     }
   }
 

@@ -6,8 +6,8 @@ import { TABLE_COLUMNS, TABLE_ROWS } from "./markup-results.js";
 const FORMAT = { measure: fmtMeasure, angle: fmtAngle };
 
 /** Fill every [data-readout] under `root`; `k` is for the terminal speed. */
-export function updateReadouts(scope, r, k) {
-  for (const el of scope.$$("[data-readout]")) el.textContent = readoutText(el.dataset.readout, r, k);
+export function updateReadouts(scope, text, r, k) {
+  for (const el of scope.$$("[data-readout]")) el.textContent = text.num(readoutText(el.dataset.readout, r, k));
 }
 
 /** The text alternative of each chart. `p` is the launch, `flags` the overlays. */
@@ -37,7 +37,8 @@ export function updateDescriptions(scope, text, charts, r, p, flags) {
   const desc = describeCharts(text, r, p, flags);
   for (const name of charts) {
     const el = scope.$(`[data-desc="${name}"]`);
-    if (el && desc[name] !== undefined && el.textContent !== desc[name]) el.textContent = desc[name];
+    const d = desc[name] === undefined ? undefined : text.num(desc[name]);
+    if (el && d !== undefined && el.textContent !== d) el.textContent = d;
   }
 }
 
@@ -51,7 +52,7 @@ export function liveSummary(text, r) {
 }
 
 /** Fill the data table (only while it is open). */
-export function updateTable(scope, widget) {
+export function updateTable(scope, text, widget) {
   const details = scope.$('[data-section="data"]');
   if (!details || !details.open || !widget) return;
   let pts;
@@ -66,7 +67,7 @@ export function updateTable(scope, widget) {
     for (const [key, format] of TABLE_COLUMNS) {
       const td = document.createElement("td");
       td.className = "num";
-      td.textContent = FORMAT[format](getPath(p, key));
+      td.textContent = text.num(FORMAT[format](getPath(p, key)));
       tr.append(td);
     }
     rows.push(tr);

@@ -4,11 +4,13 @@
 //                                text.html("param.v0.label")                   -> safe markup
 //
 // Catalog texts may use a tiny notation for math: *x* is italic and _{0} a subscript
-// (^{2} a superscript). html() escapes the text first and only then turns that notation
-// into <i>/<sub>/<sup>, and escapes every argument, so nothing from a catalog, the URL
-// or an input can become other markup. t() drops the notation for aria labels,
-// messages and textContent.
+// (^{2} a superscript, `x` code). html() escapes the text first and only then turns that
+// notation into <i>/<sub>/<sup>/<code>, and escapes every argument, so nothing from a
+// catalog, the URL or an input can become other markup. t() drops the notation for aria
+// labels, messages and textContent. num() writes a number string in the reader's format
+// (the catalog's number.decimal). English is built in; loadText() imports another catalog.
 import en from "../i18n/en.js";
+import { LOCALES } from "./locales.js";
 
 const PLACEHOLDER = /\{(\w+)\}/g;
 
@@ -20,6 +22,7 @@ export function escapeHtml(s) {
 /** The math notation as markup (input already escaped). */
 function notation(s) {
   return s
+    .replace(/`([^`]+)`/g, "<code>$1</code>")
     .replace(/\*([^*]+)\*/g, "<i>$1</i>")
     .replace(/_\{([^}]*)\}/g, "<sub>$1</sub>")
     .replace(/\^\{([^}]*)\}/g, "<sup>$1</sup>");
@@ -27,7 +30,7 @@ function notation(s) {
 
 /** The math notation dropped: "*V*_{0}" -> "V0". */
 export function plainText(s) {
-  return String(s).replace(/\*([^*]+)\*/g, "$1").replace(/[_^]\{([^}]*)\}/g, "$1");
+  return String(s).replace(/`([^`]+)`/g, "$1").replace(/\*([^*]+)\*/g, "$1").replace(/[_^]\{([^}]*)\}/g, "$1");
 }
 
 function fill(template, args, map = String) {
@@ -45,7 +48,10 @@ export function placeholders(s) {
  * Text functions over a catalog; keys missing from it fall back to `fallback`
  * (English), and a key missing from both is shown as the key itself.
  */
-export function makeText(catalog, fallback = en) {
+export function makeText(catalog, fallback = en, code = "en") {
+  const decimal = typeof catalog["number.decimal"] === "string" ? catalog["number.decimal"] : ".";
+  /** Every decimal point of a number in `s` (a dot between two digits) as the catalog's separator. */
+  const num = decimal === "." ? (s) => String(s) : (s) => String(s).replace(/(\d)\.(\d)/g, `$1${decimal}$2`);
   const raw = (key) => {
     if (Object.prototype.hasOwnProperty.call(catalog, key)) return catalog[key];
     if (Object.prototype.hasOwnProperty.call(fallback, key)) return fallback[key];
@@ -53,6 +59,9 @@ export function makeText(catalog, fallback = en) {
   };
   return Object.freeze({
     catalog,
+    code,
+    decimal,
+    num,
     /** Plain text with the placeholders filled. */
     t: (key, args) => fill(plainText(raw(key)), args),
     /** Safe markup with the placeholders filled (arguments escaped). */
@@ -63,3 +72,14 @@ export function makeText(catalog, fallback = en) {
 }
 
 export const english = makeText(en);
+
+/** The language codes the page has catalogs for (www/js/locales.js). */
+export const LOCALE_CODES = Object.freeze(LOCALES.map((l) => l.code));
+
+/** The text functions of a language of LOCALES (English for anything else). */
+export async function loadText(code) {
+  if (code === "en" || !LOCALE_CODES.includes(code)) return english;
+  // Only codes from the generated list reach the import: no path from the URL.
+  const { default: catalog } = await import(`../i18n/${code}.js`);
+  return makeText(catalog, en, code);
+}

@@ -1,13 +1,24 @@
 // URL state: the query string read into validated values (with what was ignored and
 // why), and the query string for a state. Pure: no DOM, no globals.
 import { fmtPlain } from "./format.js";
+import { localeOf } from "./locale.js";
+import { LOCALE_CODES } from "./text.js";
 import { CHARTS, DEFAULTS, FLAGS, PARAM, PARAM_NAMES, checkValue, parseFlag, parseNumber } from "./params.js";
 
 const MAX_SHOWN = 60; // characters of an ignored parameter's name shown in the alert
 
-/** Read the query string: {values, charts, embed, ignored: ["name: reason", …]}. */
+/** The language asked for by ?locale= if the page has it, else null (no text needed). */
+export function urlLocale(search) {
+  try {
+    return localeOf(new URLSearchParams(search).get("locale"));
+  } catch {
+    return null;
+  }
+}
+
+/** Read the query string: {values, charts, embed, locale, ignored: ["name: reason", …]}. */
 export function readUrl(search, text) {
-  const out = { values: {}, charts: null, embed: false, ignored: [] };
+  const out = { values: {}, charts: null, embed: false, locale: null, ignored: [] };
   let params;
   try {
     params = new URLSearchParams(search);
@@ -42,6 +53,9 @@ export function readUrl(search, text) {
       const v = parseFlag(raw);
       if (v === null) out.ignored.push(text.t("url.embed"));
       else out.embed = v;
+    } else if (name === "locale") {
+      out.locale = localeOf(raw);
+      if (!out.locale) out.ignored.push(text.t("url.locale", { locales: LOCALE_CODES.join(", ") }));
     } else if (name === "charts") {
       const list = raw.split(",").map((s) => s.trim()).filter(Boolean);
       if (list.length && list.every((c) => CHARTS.includes(c))) out.charts = CHARTS.filter((c) => list.includes(c));
@@ -54,11 +68,12 @@ export function readUrl(search, text) {
 }
 
 /** Query string for a state (only known parameters, in a fixed order). */
-export function queryFor(values, { embed = false, charts = null } = {}) {
+export function queryFor(values, { embed = false, charts = null, locale = null } = {}) {
   const q = new URLSearchParams();
   for (const name of PARAM_NAMES) q.set(name, String(values[name]));
   for (const name of FLAGS) if (values[name]) q.set(name, "1");
   if (charts && charts.length < CHARTS.length) q.set("charts", charts.join(","));
+  if (locale) q.set("locale", locale);
   if (embed) q.set("embed", "1");
   return q.toString();
 }
