@@ -102,3 +102,11 @@ test("index.html shows the English catalog's words where it names a key", () => 
     assert.equal(norm(inner), norm(english.html(key).replace(/'/g, "&#39;")), `index.html's ${key} differs from en.js`);
   }
 });
+
+test("index.html preloads every module of www/js (the module graph arrives in one round)", () => {
+  const html = readFileSync(join(ROOT, "www/index.html"), "utf8");
+  const preloaded = new Set([...html.matchAll(/<link rel="modulepreload" href="([^"]+)">/g)].map((m) => m[1]));
+  const modules = readdirSync(join(ROOT, "www/js")).filter((f) => f.endsWith(".js")).map((f) => `js/${f}`);
+  assert.deepEqual(modules.filter((m) => !preloaded.has(m)), []);
+  for (const m of ["widget.js", "i18n/en.js", "pkg/projectile_widget.js"]) assert.ok(preloaded.has(m), m);
+});

@@ -77,6 +77,10 @@ pub fn dist() -> Result<()> {
     let www = www_dir();
     if www.is_dir() {
         copy_dir(&www, &dist).map_err(|e| format!("copying {}: {e}", www.display()))?;
+        match tools::minify() {
+            Some(mut cmd) => util::run(cmd.arg(&dist))?,
+            None => println!("warning: esbuild unavailable; dist/ is not minified"),
+        }
     } else {
         println!(
             "note: {} does not exist; dist/ holds only pkg/",

@@ -126,24 +126,40 @@ pub fn ensure_chromium() -> Result<Browser> {
 /// is not used: it accepts current wasm-bindgen output but breaks its externref
 /// table, and the page then fails in `WebAssembly.Table.set()` at start-up.
 pub fn wasm_opt() -> Option<Command> {
+    let script = npm_tool("node_modules/binaryen/bin/wasm-opt")?;
+    let mut cmd = Command::new("node");
+    cmd.arg(script);
+    Some(cmd)
+}
+
+/// `node xtask/npm/minify.mjs`, which minifies dist/'s JS and CSS with the
+/// pinned esbuild, or `None` (dist/ then stays unminified) if npm cannot provide it.
+pub fn minify() -> Option<Command> {
+    npm_tool("node_modules/esbuild/package.json")?;
+    let mut cmd = Command::new("node");
+    cmd.arg(util::root().join("xtask/npm/minify.mjs"));
+    Some(cmd)
+}
+
+/// A file of the build tools pinned in `xtask/npm`, installed with `npm ci`
+/// when missing; `None` if npm cannot install them.
+fn npm_tool(rel: &str) -> Option<std::path::PathBuf> {
     let dir = util::root().join("xtask/npm");
-    let script = dir.join("node_modules/binaryen/bin/wasm-opt");
-    if !script.is_file() {
+    let file = dir.join(rel);
+    if !file.is_file() {
         println!(
-            "installing binaryen (wasm-opt) with npm in {}",
+            "installing the build tools (binaryen, esbuild) with npm in {}",
             dir.display()
         );
         let mut npm = Command::new("npm");
         npm.args(["ci", "--no-audit", "--no-fund"])
             .current_dir(&dir);
         if let Err(err) = util::run(&mut npm) {
-            println!("note: could not install binaryen ({err}); skipping wasm-opt");
+            println!("note: could not install the build tools ({err})");
             return None;
         }
     }
-    let mut cmd = Command::new("node");
-    cmd.arg(script);
-    Some(cmd)
+    file.is_file().then_some(file)
 }
 
 /// Runs `npm install` in `dir` unless `node_modules/playwright-core` exists.
