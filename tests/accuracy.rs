@@ -96,6 +96,7 @@ fn analytic_pieces_are_continuous_at_the_joints() {
 #[test]
 fn analytic_error_against_exact_is_the_papers_approximation_error() {
     let mut worst = [0.0f64; 4];
+    let mut at = [(0.0, 0.0); 4];
     for l in grid() {
         let (a, e) = (Analytic::new(&l), Exact::new(&l));
         let (ai, ei) = (a.impact(), e.impact());
@@ -105,13 +106,23 @@ fn analytic_error_against_exact_is_the_papers_approximation_error() {
             rel(ai.x, ei.x),
             rel(ai.t, ei.t),
         ];
-        for (w, v) in worst.iter_mut().zip(errs) {
-            *w = w.max(v);
+        for ((w, where_), v) in worst.iter_mut().zip(at.iter_mut()).zip(errs) {
+            if v > *w {
+                (*w, *where_) = (v, (l.speed_ratio(), l.theta0_deg()));
+            }
         }
     }
+    let place = |i: usize| format!("(V0 sqrt k {:.3}, theta0 {})", at[i].0, at[i].1);
     eprintln!(
-        "analytic worst relative error: x_as {:.2e} H {:.2e} L {:.2e} T {:.2e}",
-        worst[0], worst[1], worst[2], worst[3]
+        "analytic worst relative error: x_as {:.2e} {} H {:.2e} {} L {:.2e} {} T {:.2e} {}",
+        worst[0],
+        place(0),
+        worst[1],
+        place(1),
+        worst[2],
+        place(2),
+        worst[3],
+        place(3)
     );
     assert!(worst[0] < 0.018, "x_as {}", worst[0]);
     assert!(worst[1] < 0.009, "H {}", worst[1]);
