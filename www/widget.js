@@ -11,6 +11,7 @@
 // `Widget`, so several can live on one page (no global ids). Nothing from the URL,
 // an input or the caller ever becomes HTML: values are written with textContent.
 import { Controls } from "./js/controls.js";
+import { SHOW_PROBLEM, defineElement } from "./js/element.js";
 import { Scope, errorText } from "./js/dom.js";
 import { Exporter } from "./js/export.js";
 import { widgetMarkup } from "./js/markup.js";
@@ -183,6 +184,13 @@ class Instance {
     this.probe.refresh();
   }
 
+  /** A problem from outside the controls (an attribute): beside its field, or in the alert area. */
+  showProblem(p) {
+    if (!this.controls) return;
+    if (PARAM[p.param]) this.messages.field(p.param, problemText(p, this.text));
+    else this.messages.alert(`attr-${p.param}`, { title: problemText(p, this.text), dismissible: true });
+  }
+
   /** A typed error naming a parameter goes beside it; anything else to the alert area. */
   reportCalcError(e) {
     const problem = problemOf(e);
@@ -273,5 +281,10 @@ export function mount(element, options = {}) {
     },
     get: () => stateOf(inst.state),
     destroy: () => inst.destroy(),
+    /** Show a problem {param, reason, …} as a bad typed value would be (for <projectile-widget>). */
+    [SHOW_PROBLEM]: (p) => inst.showProblem(p),
   });
 }
+
+// Importing this module defines <projectile-widget> (js/element.js).
+defineElement(mount);
