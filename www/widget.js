@@ -26,6 +26,15 @@ import { chooseLocale } from "./js/locale.js";
 import { english, loadText } from "./js/text.js";
 import { ensureStylesheet, loadWasm } from "./js/wasm.js";
 
+/**
+ * solve(params) -> Promise of the solve() object (the schema of src/solution.rs): the
+ * three models of one launch, no drawing. Rejects with the typed errors of the wasm.
+ */
+export async function solve(params) {
+  const wasm = await loadWasm(english);
+  return wasm.solve(params);
+}
+
 export { CHARTS, DEFAULTS, FLAGS, PARAM_NAMES };
 
 const stateOf = (s) => Object.fromEntries([...PARAM_NAMES, ...FLAGS].map((n) => [n, FLAGS.includes(n) ? Boolean(s[n]) : s[n]]));

@@ -77,9 +77,14 @@ pub fn dist() -> Result<()> {
     let www = www_dir();
     if www.is_dir() {
         copy_dir(&www, &dist).map_err(|e| format!("copying {}: {e}", www.display()))?;
-        match tools::minify() {
-            Some(mut cmd) => util::run(cmd.arg(&dist))?,
-            None => println!("warning: esbuild unavailable; dist/ is not minified"),
+        match (tools::bundle(), tools::minify()) {
+            (Some(mut bundle), Some(mut minify)) => {
+                util::run(bundle.arg(&dist))?;
+                util::run(minify.arg(&dist))?;
+            }
+            _ => println!(
+                "warning: esbuild unavailable; dist/ is not minified and has no self-contained builds"
+            ),
         }
     } else {
         println!(

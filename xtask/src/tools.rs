@@ -141,6 +141,15 @@ pub fn minify() -> Option<Command> {
     Some(cmd)
 }
 
+/// `node xtask/npm/bundle.mjs`: the self-contained builds (dist/standalone/,
+/// dist/projectile-widget.html), or `None` if npm cannot provide esbuild.
+pub fn bundle() -> Option<Command> {
+    npm_tool("node_modules/esbuild/package.json")?;
+    let mut cmd = Command::new("node");
+    cmd.arg(util::root().join("xtask/npm/bundle.mjs"));
+    Some(cmd)
+}
+
 /// A file of the build tools pinned in `xtask/npm`, installed with `npm ci`
 /// when missing; `None` if npm cannot install them.
 fn npm_tool(rel: &str) -> Option<std::path::PathBuf> {

@@ -1,0 +1,50 @@
+// node xtask/npm/bundle.mjs DIST: the self-contained builds, from the files `cargo xtask dist`
+// has just put in DIST (www/ and pkg/), each one ES module with the wasm (base64) and the
+// widget's CSS inside, and every catalog:
+//   DIST/standalone/projectile-widget.js   mount, solve, <projectile-widget>; loads nothing
+//   DIST/projectile-widget.html            the whole page in one file: opens from file://
+//                                          offline; its CSP allows exactly its inline script
+//                                          and style (sha256 hashes), no 'unsafe-inline'
+import { createHash } from "node:crypto";
+import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
+import { join } from "node:path";
+import { buildSync } from "esbuild";
+
+const dist = process.argv[2];
+if (!dist) {
+  console.error("usage: node bundle.mjs DIST");
+  process.exit(2);
+}
+const read = (rel) => readFileSync(join(dist, rel));
+const define = {
+  __PW_INLINE_WASM__: JSON.stringify(read("pkg/projectile_widget_bg.wasm").toString("base64")),
+  __PW_INLINE_CSS__: JSON.stringify(buildSync({ stdin: { contents: read("widget.css").toString(), loader: "css" }, minify: true, write: false, charset: "utf8" }).outputFiles[0].text),
+};
+const bundle = (entry) => buildSync({
+  entryPoints: [join(dist, entry)],
+  bundle: true,
+  format: "esm",
+  minify: true,
+  charset: "utf8",
+  legalComments: "none",
+  define,
+  write: false,
+  logLevel: "warning",
+}).outputFiles[0].text;
+
+mkdirSync(join(dist, "standalone"), { recursive: true });
+const standalone = bundle("widget.js");
+writeFileSync(join(dist, "standalone/projectile-widget.js"), standalone);
+
+// The offline page: index.html with its script and stylesheets inlined.
+const sha = (s) => `'sha256-${createHash("sha256").update(s, "utf8").digest("base64")}'`;
+const app = bundle("app.js").replace(/<\/script/gi, "<\\/script");
+const style = buildSync({ stdin: { contents: read("style.css").toString(), loader: "css" }, minify: true, write: false, charset: "utf8" }).outputFiles[0].text;
+const csp = `default-src 'none'; script-src ${sha(app)} 'wasm-unsafe-eval'; style-src ${sha(style)}; img-src data: blob:`;
+let html = read("index.html").toString()
+  .replace(/\s*<link rel="(?:modulepreload|preload|stylesheet)"[^>]*>/g, "")
+  .replace(/<meta http-equiv="Content-Security-Policy" content="[^"]*">/, `<meta http-equiv="Content-Security-Policy" content="${csp}">`)
+  .replace(/<script type="module" src="app.js"><\/script>/, () => `<style>${style}</style>\n  <script type="module">${app}</script>`);
+if (!html.includes(sha(app).slice(1, -1)) && !html.includes("<script type=\"module\">")) throw new Error("index.html changed: no app.js script to inline");
+writeFileSync(join(dist, "projectile-widget.html"), html);
+console.log(`standalone/projectile-widget.js ${Buffer.byteLength(standalone)} bytes; projectile-widget.html ${Buffer.byteLength(html)} bytes`);
