@@ -20,6 +20,10 @@ const WASM_OPT_FEATURES: &[&str] = &[
     "--enable-multivalue",
 ];
 
+/// Scripts in `xtask/npm` that package dist/standalone/ for course platforms:
+/// the H5P content type and the npm module (each run with dist/ as argument).
+const PACKAGERS: &[&str] = &["h5p.mjs", "npm-package.mjs"];
+
 /// The `dist/` directory in the workspace root.
 pub fn dist_dir() -> PathBuf {
     util::root().join("dist")
@@ -81,6 +85,13 @@ pub fn dist() -> Result<()> {
             (Some(mut bundle), Some(mut minify)) => {
                 util::run(bundle.arg(&dist))?;
                 util::run(minify.arg(&dist))?;
+                // The course-platform packages, made from dist/standalone/.
+                for script in PACKAGERS {
+                    let path = util::root().join("xtask/npm").join(script);
+                    if path.is_file() {
+                        util::run(Command::new("node").arg(&path).arg(&dist))?;
+                    }
+                }
             }
             _ => println!(
                 "warning: esbuild unavailable; dist/ is not minified and has no self-contained builds"
