@@ -36,7 +36,13 @@ fn number(name: &str, text: &str) -> Result<f64, String> {
         .map_err(|_| format!("{name} must be a number, got {text:?}"))
 }
 
-fn run(args: &[String]) -> Result<String, String> {
+/// What a run asks for: a JSON answer, or the usage text.
+enum Outcome {
+    Json(String),
+    Help,
+}
+
+fn run(args: &[String]) -> Result<Outcome, String> {
     let mut values = Values::defaults();
     let mut given = [false; Param::COUNT];
     let mut positional = Vec::new();
@@ -49,7 +55,9 @@ fn run(args: &[String]) -> Result<String, String> {
                 at.push(number(&format!("at[{i}]"), item)?);
             }
         } else if a == "-h" || a == "--help" {
-            return Err(usage());
+            return Ok(Outcome::Help);
+        } else if a == "--" {
+            // the end of the options (`cargo run --example solve -- -- 120 ...`)
         } else if let Some(name) = a.strip_prefix("--") {
             let p =
                 Param::from_name(name).ok_or_else(|| format!("unknown option {a}\n{}", usage()))?;
@@ -79,14 +87,20 @@ fn run(args: &[String]) -> Result<String, String> {
     }
     let launch = Launch::from_values(values).map_err(|e| e.to_string())?;
     let solution = Solution::of(&Models::new(&launch), &at).map_err(|e| e.to_string())?;
-    serde_json::to_string(&solution).map_err(|e| format!("cannot serialise: {e}"))
+    serde_json::to_string(&solution)
+        .map(Outcome::Json)
+        .map_err(|e| format!("cannot serialise: {e}"))
 }
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match run(&args) {
-        Ok(json) => {
+        Ok(Outcome::Json(json)) => {
             println!("{json}");
+            ExitCode::SUCCESS
+        }
+        Ok(Outcome::Help) => {
+            println!("{}", usage());
             ExitCode::SUCCESS
         }
         Err(message) => {

@@ -131,6 +131,7 @@ class Instance {
   destroy() {
     if (this.destroyed) return;
     this.scope.destroy();
+    this.readyResolve(false); // no effect once ready has settled
     if (this.widget) {
       try {
         this.widget.free();

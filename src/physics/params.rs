@@ -197,11 +197,19 @@ impl Param {
 
 impl std::error::Error for ParamError {}
 
-/// A value as messages show it: `95`, `-5`, `NaN`, `1e-100` (not 100 digits).
+/// A value as messages show it: `95`, `-5`, `NaN`, `Infinity`, `1e-100` (not
+/// 100 digits). Infinity is spelled as JS spells it, since the page's users meet it there.
 pub struct Shown(pub f64);
 
 impl fmt::Display for Shown {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.0.is_infinite() {
+            return f.write_str(if self.0 > 0.0 {
+                "Infinity"
+            } else {
+                "-Infinity"
+            });
+        }
         let a = self.0.abs();
         if a.is_finite() && a != 0.0 && !(1e-4..1e6).contains(&a) {
             write!(f, "{:e}", self.0)
@@ -387,6 +395,8 @@ mod tests {
         for (r, text) in cases {
             assert_eq!(r.unwrap_err().to_string(), text);
         }
+        let e = Launch::new(f64::INFINITY, 45.0, 0.000625, 9.81).unwrap_err();
+        assert_eq!(e.to_string(), "v0 must be > 0 m/s, got Infinity");
     }
 
     #[test]
