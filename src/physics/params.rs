@@ -27,6 +27,8 @@ pub enum Reason {
     Unknown,
     /// More items than the boundary accepts.
     TooMany,
+    /// A chart could not be drawn (the canvas, not the input).
+    DrawFailed,
 }
 
 impl Reason {
@@ -41,6 +43,7 @@ impl Reason {
             Reason::Required => "required",
             Reason::Unknown => "unknown",
             Reason::TooMany => "too-many",
+            Reason::DrawFailed => "draw-failed",
         }
     }
 }

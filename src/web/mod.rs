@@ -353,6 +353,14 @@ impl Widget {
     /// # Errors
     /// If a canvas cannot be drawn on.
     pub fn redraw(&mut self) -> Result<(), JsValue> {
+        self.draw(None)
+    }
+}
+
+impl Widget {
+    /// Draws every chart, or `only` that one (the probe marker lives on the
+    /// trajectory chart: moving it redraws nothing else).
+    fn draw(&mut self, only: Option<ChartKind>) -> Result<(), JsValue> {
         let (Some(scene), Some(models)) = (&self.scene, &self.models) else {
             return Ok(());
         };
@@ -364,12 +372,16 @@ impl Widget {
             style: &self.style,
             text: &self.text,
         };
-        for (i, (kind, canvas)) in self.canvases.iter().enumerate() {
+        let charts = self
+            .canvases
+            .iter()
+            .filter(|(kind, _)| only.is_none_or(|o| o == *kind));
+        for (i, (kind, canvas)) in charts.enumerate() {
             #[cfg(feature = "test-hooks")]
             if i == 1 && std::mem::take(&mut self.fail_next_draw) {
                 return Err(fault(
                     kind.name(),
-                    Reason::WrongType,
+                    Reason::DrawFailed,
                     "injected draw failure".into(),
                 ));
             }
@@ -380,7 +392,7 @@ impl Widget {
             let fail = |e: String| {
                 fault(
                     kind.name(),
-                    Reason::WrongType,
+                    Reason::DrawFailed,
                     format!("{} chart: {e}", kind.name()),
                 )
             };
@@ -393,7 +405,10 @@ impl Widget {
         }
         Ok(())
     }
+}
 
+#[wasm_bindgen]
+impl Widget {
     /// The RK4 state and the analytic x, y, t at slope angle `theta_deg`
     /// (clamped to the flight), marked on the trajectory chart; `undefined`
     /// clears the probe.
@@ -402,7 +417,7 @@ impl Widget {
     /// If the chart cannot be redrawn.
     pub fn probe(&mut self, theta_deg: Option<f64>) -> Result<JsValue, JsValue> {
         self.probe_theta = theta_deg.filter(|t| t.is_finite());
-        self.redraw()?;
+        self.draw(Some(ChartKind::Trajectory))?;
         match (&self.models, self.probe_theta) {
             (Some(m), Some(th)) => match probe(m, th) {
                 Some(p) => to_js(&p),
