@@ -26,7 +26,8 @@ Commands:
                             tests, browser tests and end-to-end tests; --quick
                             stops before the browser tests
   bench                     cargo bench, then tests/e2e/bench.mjs if present
-  figures                   cargo run --release --example figures -- docs/figures
+  figures [--check]         cargo run --release --example figures -- docs/figures;
+                            --check draws them elsewhere and fails if docs/figures differs
   schema [--check]          Write www/js/schema.js from the Rust schema (src/schema.rs);
                             --check only compares (tests/schema.rs also does)
   unit                      node --test tests/unit (the page's pure modules; no build)
@@ -60,10 +61,11 @@ fn run(args: &[String]) -> Result<()> {
             no_extra_args(rest)?;
             bench::bench()
         }
-        "figures" => {
-            no_extra_args(rest)?;
-            figures()
-        }
+        "figures" => match rest {
+            [] => figures(),
+            [flag] if flag == "--check" => figures_check(),
+            [other, ..] => Err(format!("unexpected argument `{other}`").into()),
+        },
         "schema" => schema(rest),
         "unit" => {
             no_extra_args(rest)?;
@@ -98,6 +100,49 @@ fn figures() -> Result<()> {
         "docs/figures",
     ]);
     util::run(&mut cmd)
+}
+
+/// Draws the figures into target/figures-check and compares them with the
+/// committed docs/figures: a stale figure is an error naming it.
+pub fn figures_check() -> Result<()> {
+    let root = util::root();
+    let out = root.join("target/figures-check");
+    let _ = std::fs::remove_dir_all(&out);
+    util::run(
+        util::cargo()
+            .args(["run", "--quiet", "--example", "figures", "--"])
+            .arg(&out),
+    )?;
+    let committed = root.join("docs/figures");
+    let mut stale = Vec::new();
+    let mut names: Vec<_> = std::fs::read_dir(&out)?
+        .filter_map(|e| e.ok().map(|e| e.file_name()))
+        .collect();
+    names.sort();
+    for name in &names {
+        let fresh = std::fs::read(out.join(name))?;
+        if std::fs::read(committed.join(name)).ok().as_deref() != Some(fresh.as_slice()) {
+            stale.push(name.to_string_lossy().into_owned());
+        }
+    }
+    for entry in std::fs::read_dir(&committed)?.flatten() {
+        if !names.contains(&entry.file_name()) {
+            stale.push(format!(
+                "{} (no longer drawn)",
+                entry.file_name().to_string_lossy()
+            ));
+        }
+    }
+    if stale.is_empty() {
+        println!("docs/figures: all {} figures are current", names.len());
+        Ok(())
+    } else {
+        Err(format!(
+            "docs/figures is stale: {}; run `cargo xtask figures`",
+            stale.join(", ")
+        )
+        .into())
+    }
 }
 
 fn schema(rest: &[String]) -> Result<()> {

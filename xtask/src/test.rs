@@ -35,6 +35,10 @@ const QUICK_STEPS: &[Step] = &[
         name: "page unit tests (node --test tests/unit)",
         run: unit_tests,
     },
+    Step {
+        name: "figures are current (cargo xtask figures --check)",
+        run: crate::figures_check,
+    },
 ];
 
 const BROWSER_STEPS: &[Step] = &[
