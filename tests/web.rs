@@ -11,7 +11,7 @@ use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-const CHARTS: [&str; 4] = ["trajectory", "angle", "approximation", "sweep"];
+const CHARTS: [&str; 5] = ["trajectory", "angle", "approximation", "sweep", "speed"];
 
 fn obj(pairs: &[(&str, JsValue)]) -> JsValue {
     let o = Object::new();

@@ -11,6 +11,7 @@
 pub mod angle;
 pub mod approximation;
 pub mod scene;
+pub mod speed;
 pub mod sweep;
 pub mod text;
 pub mod trajectory;
@@ -43,17 +44,20 @@ pub enum ChartKind {
     Approximation,
     /// x_as(theta0) (Figs. 5-7).
     Sweep,
+    /// V(t), approaching the terminal speed.
+    Speed,
 }
 
 impl ChartKind {
     /// How many charts there are.
-    pub const COUNT: usize = 4;
+    pub const COUNT: usize = 5;
     /// Every chart, in page order.
     pub const ALL: [ChartKind; ChartKind::COUNT] = [
         ChartKind::Trajectory,
         ChartKind::Angle,
         ChartKind::Approximation,
         ChartKind::Sweep,
+        ChartKind::Speed,
     ];
 
     /// The name in `canvas[data-chart]`, the URL's `charts` and the catalog.
@@ -63,6 +67,7 @@ impl ChartKind {
             ChartKind::Angle => "angle",
             ChartKind::Approximation => "approximation",
             ChartKind::Sweep => "sweep",
+            ChartKind::Speed => "speed",
         }
     }
 
@@ -89,6 +94,7 @@ impl ChartKind {
             ChartKind::Trajectory => trajectory::draw(root, input).map(Some),
             ChartKind::Angle => angle::draw(root, input).map(|()| None),
             ChartKind::Approximation => approximation::draw(root, input).map(|()| None),
+            ChartKind::Speed => speed::draw(root, input).map(|()| None),
             ChartKind::Sweep => match input.sweep {
                 Some(s) => sweep::draw(root, s, input).map(|()| None),
                 None => Ok(None),

@@ -118,6 +118,15 @@ pub struct Scene {
     pub f3: Vec<(f64, f64)>,
     /// theta1, degrees.
     pub theta1: f64,
+    /// V(t) by RK4: (t, V), over [`Scene::speed_window`].
+    pub speed_numeric: Vec<(f64, f64)>,
+    /// V(t) by the analytic model: (t(theta) by (10), V(theta) by (2)).
+    pub speed_analytic: Vec<(f64, f64)>,
+    /// The time axis of the speed chart, s: past the impact until V is
+    /// within 2 % of V_term (at most 3 T or 2.5 V_term/g), so the approach shows.
+    pub speed_window: f64,
+    /// Apex (t_a, V(0)) and impact (T, V(theta_d)), RK4.
+    pub speed_events: [(f64, f64); 2],
     /// Lowest angle shown on the approximation chart, degrees.
     pub f_floor: f64,
 }
@@ -184,6 +193,7 @@ impl Scene {
                 .collect()
         };
         let th0d = l.theta0_deg();
+        let (speed_numeric, speed_analytic, speed_window, speed_events) = speed(models);
         Scene {
             launch: l,
             main,
@@ -202,8 +212,50 @@ impl Scene {
             }),
             theta1,
             f_floor,
+            speed_numeric,
+            speed_analytic,
+            speed_window,
+            speed_events,
         }
     }
+}
+
+/// The speed chart's series: V(t) by RK4 and by the analytic model, the
+/// window and the events (see the fields of [`Scene`]).
+type SpeedSeries = (Vec<(f64, f64)>, Vec<(f64, f64)>, f64, [(f64, f64); 2]);
+
+fn speed(models: &Models) -> SpeedSeries {
+    let (n, a, l) = (&models.numeric, &models.analytic, &models.launch);
+    let v_term = l.v_term();
+    let end = n.samples.last().map_or(0.0, |s| s.t);
+    let near = n
+        .samples
+        .iter()
+        .find(|s| s.t > n.impact.t && (s.v - v_term).abs() < 0.02 * v_term)
+        .map_or(end, |s| s.t);
+    // At most 3 T, or 2.5 V_term/g (the time scale of reaching V_term) if longer.
+    let cap = (3.0 * n.impact.t).max(2.5 * v_term / l.g());
+    let window = near.max(1.15 * n.impact.t).min(cap).min(end).max(1e-9);
+    let inside: Vec<Sample> = n
+        .samples
+        .iter()
+        .copied()
+        .filter(|s| s.t <= window)
+        .collect();
+    let line = polyline(&inside).map(|s| (s.t, s.v)).collect();
+    let dots = spaced(&inside, DOTS)
+        .map(|s| (a.state(s.theta)[2], models.exact.speed(s.theta)))
+        .filter(|p| p.0 <= window)
+        .collect();
+    let v_at = |t: f64| {
+        let i = n
+            .samples
+            .partition_point(|s| s.t < t)
+            .min(n.samples.len().saturating_sub(1));
+        n.samples.get(i).map_or(f64::NAN, |s| s.v)
+    };
+    let events = [(n.apex.t, v_at(n.apex.t)), (n.impact.t, v_at(n.impact.t))];
+    (line, dots, window, events)
 }
 
 #[cfg(test)]
@@ -224,5 +276,17 @@ mod tests {
         assert!(!s.vacuum.is_empty() && !s.f2.is_empty() && !s.f3.is_empty());
         assert!((50..=70).contains(&s.main.analytic.len()));
         assert!(s.f_floor < s.theta1 && s.f_floor > -89.5);
+        // V(t): from V0, through the apex minimum-ish, towards V_term = 40 m/s.
+        assert_eq!(s.speed_numeric[0], (0.0, 120.0));
+        let last = s.speed_numeric.last().unwrap();
+        assert!(
+            last.0 <= s.speed_window && (last.1 - 40.0).abs() < 0.03 * 40.0,
+            "{last:?}"
+        );
+        assert!(s.speed_window > m.numeric.impact.t);
+        assert!(s.speed_analytic.len() > 40);
+        for &(t, v) in &s.speed_analytic {
+            assert!(t >= 0.0 && v > 0.0 && t <= s.speed_window);
+        }
     }
 }

@@ -43,6 +43,11 @@ pub const KEYS: &[&str] = &[
     "chart.sweep.f12",
     "chart.sweep.f13",
     "chart.sweep.marker",
+    "chart.axis.t",
+    "chart.axis.v",
+    "chart.speed.vterm",
+    "chart.speed.apex",
+    "chart.speed.impact",
 ];
 
 /// A catalog of chart words: the text of each key of [`KEYS`] it has. (A

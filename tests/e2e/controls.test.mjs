@@ -5,6 +5,7 @@ import { allReadouts, canvasHashes, queryOf, readout, useEnv, withPage } from ".
 import { useStub } from "./stub.mjs";
 import { fmtPlain } from "../../www/js/format.js";
 import { PARAM } from "../../www/js/params.js";
+import { CHARTS } from "../../www/js/schema.js";
 
 /** [min, max] of a parameter's page range, formatted as the page prints them. */
 const pageRange = (name) => [fmtPlain(PARAM[name].page.min), fmtPlain(PARAM[name].page.max)];
@@ -23,7 +24,7 @@ test("keyboard: ArrowRight on the theta0 slider changes field, readouts, every c
   assert.notEqual(after["asymptote.analytic"], before["asymptote.analytic"]);
   assert.notEqual(after["apex.exact.y"], before["apex.exact.y"]);
   const pixelsAfter = await canvasHashes(page);
-  assert.equal(Object.keys(pixelsAfter).length, 4);
+  assert.equal(Object.keys(pixelsAfter).length, CHARTS.length);
   for (const [chart, h] of Object.entries(pixelsAfter)) {
     assert.notEqual(h, pixelsBefore[chart], `${chart} chart did not redraw`);
   }

@@ -2,6 +2,7 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { canvasInfo, useEnv, withPage } from "./lib.mjs";
+import { CHARTS } from "../../www/js/schema.js";
 
 const env = useEnv();
 
@@ -13,7 +14,7 @@ async function waitForBackingStores(page, dpr) {
 }
 
 function assertBacking(info, dpr) {
-  assert.equal(info.length, 4);
+  assert.equal(info.length, CHARTS.length);
   for (const c of info) {
     assert.ok(Math.abs(c.width - c.cssWidth * dpr) <= 0.5, `${c.chart} width ${c.width} vs ${c.cssWidth}×${dpr}`);
     assert.ok(Math.abs(c.height - c.cssHeight * dpr) <= 0.5, `${c.chart} height ${c.height} vs ${c.cssHeight}×${dpr}`);

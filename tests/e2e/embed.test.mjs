@@ -2,6 +2,7 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { queryOf, readout, useEnv, withPage } from "./lib.mjs";
+import { CHARTS } from "../../www/js/schema.js";
 
 const env = useEnv();
 
@@ -31,7 +32,7 @@ for (const width of [360, 320]) {
     assert.equal(v.share, false, "no share section");
     assert.equal(v.results, false, "no results tables");
     assert.equal(v.controls, true, "controls shown");
-    assert.equal(v.charts, 4, "four charts");
+    assert.equal(v.charts, CHARTS.length, "every chart");
     assert.ok(v.scrollWidth <= width, `scrollWidth ${v.scrollWidth} > ${width}`);
     assert.deepEqual(v.overflowing, [], "nothing sticks out to the right");
     assert.equal(await page.inputValue("input[type=text][name=v0]"), "80");

@@ -3,6 +3,7 @@ import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { useEnv, withPage } from "./lib.mjs";
+import { CHARTS } from "../../www/js/schema.js";
 
 const env = useEnv();
 
@@ -40,7 +41,7 @@ test("CSV file name follows the state", () => withPage(env, { context: { acceptD
 
 test("PNG export: one button per chart, a PNG file named after the chart and launch", () => withPage(env, { context: { acceptDownloads: true }, path: "" }, async ({ page }) => {
   const targets = await page.$$eval("[data-action=export-png]", (bs) => bs.map((b) => b.dataset.target));
-  assert.deepEqual(targets, ["trajectory", "angle", "approximation", "sweep"]);
+  assert.deepEqual(targets, [...CHARTS], "one Save PNG per chart of the schema");
   for (const chart of targets) {
     const { name, bytes } = await download(page, `[data-action=export-png][data-target=${chart}]`);
     assert.equal(name, `${chart}-v0-120-theta0-45.png`);

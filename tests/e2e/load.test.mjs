@@ -1,14 +1,15 @@
-// Default load: four drawn charts, the paper's Figure 4 numbers, text alternatives, layout.
+// Default load: every chart drawn, the paper's Figure 4 numbers, text alternatives, layout.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { allReadouts, canvasInfo, readout, useEnv, withPage } from "./lib.mjs";
 import { PARAM_NAMES } from "../../www/js/params.js";
+import { CHARTS } from "../../www/js/schema.js";
 
 const env = useEnv();
 
-test("default load draws four non-blank canvases and the Figure 4 asymptote", () => withPage(env, { path: "" }, async ({ page }) => {
+test("default load draws every chart, non-blank, and the Figure 4 asymptote", () => withPage(env, { path: "" }, async ({ page }) => {
   const info = await canvasInfo(page);
-  assert.deepEqual(info.map((c) => c.chart).sort(), ["angle", "approximation", "sweep", "trajectory"]);
+  assert.deepEqual(info.map((c) => c.chart).sort(), [...CHARTS].sort(), "every chart of the schema");
   for (const c of info) {
     assert.ok(c.cssWidth > 100 && c.cssHeight > 75, `${c.chart} is laid out: ${JSON.stringify(c)}`);
     assert.ok(c.colours > 1, `${c.chart} is not blank: ${JSON.stringify(c)}`);

@@ -8,6 +8,7 @@ import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { fileURLToPath, pathToFileURL } from "node:url";
 import { canvasInfo, readout, useEnv, withPage } from "./lib.mjs";
+import { CHARTS } from "../../www/js/schema.js";
 
 const env = useEnv();
 const DIST = fileURLToPath(new URL("../../dist/", import.meta.url));
@@ -25,7 +26,7 @@ test("projectile-widget.html, alone and offline from file://, draws every chart 
   await page.goto(pathToFileURL(join(dir, "projectile-widget.html")).href);
   await page.waitForSelector('html[data-app="ready"]', { timeout: 20000 });
   const info = await canvasInfo(page);
-  assert.equal(info.length, 4);
+  assert.equal(info.length, CHARTS.length);
   for (const c of info) assert.ok(c.colours > 1, `${c.chart} drawn`);
   assert.equal(await readout(page, "asymptote.analytic"), "293.9");
   assert.equal(await page.locator(".pw .controls").isVisible(), true, "the widget's CSS applies");

@@ -3,6 +3,7 @@ import { test } from "node:test";
 import assert from "node:assert/strict";
 import { canvasHashes, queryOf, readout, useEnv, withPage } from "./lib.mjs";
 import { PARAM_NAMES } from "../../www/js/params.js";
+import { CHARTS } from "../../www/js/schema.js";
 
 const env = useEnv();
 
@@ -68,8 +69,8 @@ test("hostile URL parameters: no dialog, no injected element, alert lists them, 
   assert.equal(q.k, "0.000625");
   assert.equal(q.g, "9.81");
   assert.deepEqual(Object.keys(q).sort(), [...PARAM_NAMES].sort(), "only the schema's parameters stay in the address bar");
-  // all four charts drawn with the defaults
-  assert.equal(await page.locator("canvas[data-chart]").count(), 4);
+  // every chart drawn with the defaults
+  assert.equal(await page.locator("canvas[data-chart]").count(), CHARTS.length);
   // dismiss works from the keyboard
   await alert.getByRole("button", { name: "Dismiss" }).focus();
   await page.keyboard.press("Enter");

@@ -99,7 +99,7 @@ test("validateParams throws Errors carrying the problem, and returns valid value
 
 test("validateCharts keeps the canonical order and names an unknown chart", () => {
   assert.deepEqual(validateCharts(["sweep", "trajectory", "sweep"], text), ["trajectory", "sweep"]);
-  assert.equal(validateCharts(undefined, text).length, 4);
+  assert.equal(validateCharts(undefined, text).length, 5);
   assert.throws(() => validateCharts(["pie"], text), (e) => e instanceof RangeError && /pie/.test(e.message) && e.param === "charts");
   assert.throws(() => validateCharts("trajectory", text), TypeError);
 });

@@ -22,7 +22,7 @@ test("bad and unknown parameters are ignored, each with its reason", () => {
     "k: not between 0.00001 and 0.1 s²/m², using 0.000625",
     "g: not a number, using 9.81",
     "compare: expected 1 or 0, using 0",
-    "charts: expected a comma-separated subset of trajectory, angle, approximation, sweep, showing all",
+    "charts: expected a comma-separated subset of trajectory, angle, approximation, sweep, speed, showing all",
     "embed: expected 1 or 0",
     "<img>: unknown parameter",
   ]);

@@ -96,6 +96,9 @@ export default {
   "chart.sweep.title": "Asymptote vs. Abwurfwinkel",
   "chart.sweep.name": "Asymptote",
   "chart.sweep.caption": "*x*_{as}(*θ*_{0}) aus der exakten Quadratur und den Formeln (11), (12), (13) (Abb. 5–7).",
+  "chart.speed.title": "Geschwindigkeit *V*(*t*)",
+  "chart.speed.name": "Geschwindigkeit",
+  "chart.speed.caption": "Die Geschwindigkeit nach RK4 und nach dem analytischen Modell, die sich der Endgeschwindigkeit *V*_{term} = 1/√*k* nähert.",
   "chart.loading": "Lädt…",
   "chart.unavailable": "Diagramm nicht verfügbar: Simulation nicht geladen.",
 
@@ -125,6 +128,11 @@ export default {
   "chart.sweep.f12": "Formel (12)",
   "chart.sweep.f13": "Formel (13)",
   "chart.sweep.marker": " θ0 = {theta0}°: {x} m",
+  "chart.axis.t": "t, s",
+  "chart.axis.v": "V, m/s",
+  "chart.speed.vterm": "V_term = {v} m/s",
+  "chart.speed.apex": "Scheitel {v} m/s",
+  "chart.speed.impact": "Aufprall {v} m/s",
 
   "desc.trajectory": "Bahnkurve für V0 = {v0} m/s, θ0 = {theta0}°: Asymptote nach (11) {x11} m, RK4 {xrk4} m, exakt {xexact} m; Scheitel {h} m bei x = {xa} m; Aufprall bei L = {l} m nach {t} s.",
   "desc.trajectory.height": " Abwurf aus {h0} m Höhe über dem Boden.",
@@ -134,6 +142,7 @@ export default {
   "desc.angle": "x(θ), während der Bahnwinkel von {theta0}° über 0° (Scheitel, x = {xa} m) und {thetad}° (Aufprall, x = {l} m) gegen −90° fällt; dabei nähert sich x nach (11) dem Wert {x11} m und nach RK4 dem Wert {xrk4} m.",
   "desc.approximation": "f(θ) = sinθ/cos²θ + ln tan(θ/2 + 45°) mit f2 (α1 = {alpha1}; α2 = {alpha2}) von θ0 = {theta0}° bis hinab zu θ1 = {theta1}° und f3 (β0 = {beta0}; β1 = {beta1}; β2 = {beta2}) unterhalb von θ1.",
   "desc.sweep": "Asymptote x_as in Abhängigkeit vom Abwurfwinkel θ0 von 0° bis 90° für V0 = {v0} m/s, k = {k} s²/m², aus der exakten Quadratur und den Formeln (11), (12), (13). Bei θ0 = {theta0}°: (11) {x11} m, (12) {x12} m, (13) {x13} m, exakt {xexact} m.",
+  "desc.speed": "Geschwindigkeit über der Zeit nach RK4 und nach dem analytischen Modell für V0 = {v0} m/s, mit dem Scheitel bei t = {ta} s und dem Aufprall bei t = {t} s; sie nähert sich der Endgeschwindigkeit {vterm} m/s.",
 
   "probe.label": "Ablesewinkel θ, Grad",
   "probe.help": "Zeigen Sie auf das Diagramm (oder ziehen Sie einen Finger darüber) oder nutzen Sie diesen Schieberegler, um einen Punkt des Flugs abzulesen.",

@@ -97,6 +97,9 @@ export default {
   "chart.sweep.title": "Asymptote vs launch angle",
   "chart.sweep.name": "asymptote",
   "chart.sweep.caption": "*x*_{as}(*θ*_{0}) by the exact quadrature and formulas (11), (12), (13) (Figs. 5–7).",
+  "chart.speed.title": "Speed *V*(*t*)",
+  "chart.speed.name": "speed",
+  "chart.speed.caption": "The speed by RK4 and by the analytic model, approaching the terminal speed *V*_{term} = 1/√*k*.",
   "chart.loading": "Loading…",
   "chart.unavailable": "Chart unavailable: the simulation did not load.",
 
@@ -126,6 +129,11 @@ export default {
   "chart.sweep.f12": "formula (12)",
   "chart.sweep.f13": "formula (13)",
   "chart.sweep.marker": " θ0 = {theta0}°: {x} m",
+  "chart.axis.t": "t, s",
+  "chart.axis.v": "V, m/s",
+  "chart.speed.vterm": "V_term = {v} m/s",
+  "chart.speed.apex": "apex {v} m/s",
+  "chart.speed.impact": "impact {v} m/s",
 
   "desc.trajectory": "Trajectory for V0 = {v0} m/s, θ0 = {theta0}°: asymptote by (11) {x11} m, RK4 {xrk4} m, exact {xexact} m; apex {h} m at x = {xa} m; lands at L = {l} m after {t} s.",
   "desc.trajectory.height": " Launched from {h0} m above the ground.",
@@ -135,6 +143,7 @@ export default {
   "desc.angle": "x(θ) as the slope falls from {theta0}° through 0° (apex, x = {xa} m) and {thetad}° (impact, x = {l} m) towards −90°, where x approaches {x11} m by (11) and {xrk4} m by RK4.",
   "desc.approximation": "f(θ) = sinθ/cos²θ + ln tan(θ/2 + 45°) with f2 (α1 = {alpha1}, α2 = {alpha2}) from θ0 = {theta0}° down to θ1 = {theta1}°, and f3 (β0 = {beta0}, β1 = {beta1}, β2 = {beta2}) below θ1.",
   "desc.sweep": "Asymptote x_as against launch angle θ0 from 0° to 90° for V0 = {v0} m/s, k = {k} s²/m², by the exact quadrature and formulas (11), (12), (13). At θ0 = {theta0}°: (11) {x11} m, (12) {x12} m, (13) {x13} m, exact {xexact} m.",
+  "desc.speed": "Speed against time by RK4 and by the analytic model for V0 = {v0} m/s, with the apex at t = {ta} s and the impact at t = {t} s; it approaches the terminal speed {vterm} m/s.",
 
   "probe.label": "Probe angle θ, deg",
   "probe.help": "Point at the chart (or drag a finger across it) or use this slider to read one point of the flight.",

@@ -96,6 +96,9 @@ export default {
   "chart.sweep.title": "Asíntota según el ángulo de lanzamiento",
   "chart.sweep.name": "asíntota",
   "chart.sweep.caption": "*x*_{as}(*θ*_{0}) por la cuadratura exacta y las fórmulas (11), (12), (13) (figs. 5–7).",
+  "chart.speed.title": "Velocidad *V*(*t*)",
+  "chart.speed.name": "velocidad",
+  "chart.speed.caption": "La velocidad por RK4 y por el modelo analítico, que se acerca a la velocidad límite *V*_{term} = 1/√*k*.",
   "chart.loading": "Cargando…",
   "chart.unavailable": "Gráfico no disponible: la simulación no se cargó.",
 
@@ -125,6 +128,11 @@ export default {
   "chart.sweep.f12": "fórmula (12)",
   "chart.sweep.f13": "fórmula (13)",
   "chart.sweep.marker": " θ0 = {theta0}°: {x} m",
+  "chart.axis.t": "t, s",
+  "chart.axis.v": "V, m/s",
+  "chart.speed.vterm": "V_term = {v} m/s",
+  "chart.speed.apex": "vértice {v} m/s",
+  "chart.speed.impact": "impacto {v} m/s",
 
   "desc.trajectory": "Trayectoria para V0 = {v0} m/s y θ0 = {theta0}°: asíntota según (11): {x11} m; RK4: {xrk4} m; exacta: {xexact} m; altura máxima {h} m en x = {xa} m; llega al suelo en L = {l} m tras {t} s.",
   "desc.trajectory.height": " Lanzado desde {h0} m sobre el suelo.",
@@ -134,6 +142,7 @@ export default {
   "desc.angle": "x(θ) mientras el ángulo de inclinación baja de {theta0}°, pasando por 0° (vértice, x = {xa} m) y {thetad}° (impacto, x = {l} m), hacia −90°, donde x tiende a {x11} m según (11) y a {xrk4} m según RK4.",
   "desc.approximation": "f(θ) = sinθ/cos²θ + ln tan(θ/2 + 45°) con f2 (α1 = {alpha1}; α2 = {alpha2}) desde θ0 = {theta0}° hasta θ1 = {theta1}°, y f3 (β0 = {beta0}; β1 = {beta1}; β2 = {beta2}) por debajo de θ1.",
   "desc.sweep": "Asíntota x_as en función del ángulo de lanzamiento θ0, de 0° a 90°, para V0 = {v0} m/s y k = {k} s²/m², según la cuadratura exacta y las fórmulas (11), (12) y (13). Para θ0 = {theta0}°: (11) {x11} m; (12) {x12} m; (13) {x13} m; exacta {xexact} m.",
+  "desc.speed": "Velocidad en función del tiempo por RK4 y por el modelo analítico para V0 = {v0} m/s, con el vértice en t = {ta} s y el impacto en t = {t} s; se acerca a la velocidad límite de {vterm} m/s.",
 
   "probe.label": "Ángulo de consulta θ, grados",
   "probe.help": "Señale el gráfico (o deslice un dedo sobre él) o use este control deslizante para leer un punto del vuelo.",

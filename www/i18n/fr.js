@@ -97,6 +97,9 @@ export default {
   "chart.sweep.title": "Asymptote selon l'angle de tir",
   "chart.sweep.name": "asymptote",
   "chart.sweep.caption": "*x*_{as}(*θ*_{0}) par la quadrature exacte et les formules (11), (12), (13) (fig. 5–7).",
+  "chart.speed.title": "Vitesse *V*(*t*)",
+  "chart.speed.name": "vitesse",
+  "chart.speed.caption": "La vitesse par RK4 et par le modèle analytique, qui tend vers la vitesse limite *V*_{term} = 1/√*k*.",
   "chart.loading": "Chargement…",
   "chart.unavailable": "Graphique indisponible : la simulation n'a pas été chargée.",
 
@@ -126,6 +129,11 @@ export default {
   "chart.sweep.f12": "formule (12)",
   "chart.sweep.f13": "formule (13)",
   "chart.sweep.marker": " θ0 = {theta0}° : {x} m",
+  "chart.axis.t": "t, s",
+  "chart.axis.v": "V, m/s",
+  "chart.speed.vterm": "V_term = {v} m/s",
+  "chart.speed.apex": "sommet {v} m/s",
+  "chart.speed.impact": "impact {v} m/s",
 
   "desc.trajectory": "Trajectoire pour V0 = {v0} m/s, θ0 = {theta0}° : asymptote {x11} m par (11), {xrk4} m par RK4, {xexact} m exacte ; sommet à {h} m de hauteur en x = {xa} m ; retombe au sol en L = {l} m au bout de {t} s.",
   "desc.trajectory.height": " Lancement à {h0} m au-dessus du sol.",
@@ -135,6 +143,7 @@ export default {
   "desc.angle": "x(θ) quand l'inclinaison décroît de {theta0}° en passant par 0° (sommet, x = {xa} m) et {thetad}° (impact, x = {l} m) vers −90°, où x tend vers {x11} m d'après (11) et {xrk4} m d'après RK4.",
   "desc.approximation": "f(θ) = sinθ/cos²θ + ln tan(θ/2 + 45°) avec f2 (α1 = {alpha1}, α2 = {alpha2}) de θ0 = {theta0}° jusqu'à θ1 = {theta1}°, et f3 (β0 = {beta0}, β1 = {beta1}, β2 = {beta2}) sous θ1.",
   "desc.sweep": "Asymptote x_as en fonction de l'angle de tir θ0, de 0° à 90°, pour V0 = {v0} m/s, k = {k} s²/m², par la quadrature exacte et les formules (11), (12), (13). Pour θ0 = {theta0}° : (11) {x11} m, (12) {x12} m, (13) {x13} m, valeur exacte {xexact} m.",
+  "desc.speed": "Vitesse en fonction du temps par RK4 et par le modèle analytique pour V0 = {v0} m/s, avec le sommet à t = {ta} s et l’impact à t = {t} s ; elle tend vers la vitesse limite de {vterm} m/s.",
 
   "probe.label": "Angle de lecture θ, degrés",
   "probe.help": "Pointez le graphique (ou faites-y glisser un doigt) ou utilisez ce curseur pour lire un point du vol.",

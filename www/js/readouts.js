@@ -1,6 +1,6 @@
 // Everything written from a solve() result: the data-readout cells, the charts'
 // text alternatives, the data table and the live summary.
-import { fmtAngle, fmtMeasure, fmtPlain, getPath, readoutText } from "./format.js";
+import { fmtAngle, fmtMeasure, fmtPlain, fmtVterm, getPath, readoutText } from "./format.js";
 import { TABLE_COLUMNS, TABLE_ROWS } from "./markup-results.js";
 
 const FORMAT = { measure: fmtMeasure, angle: fmtAngle };
@@ -19,6 +19,7 @@ export function describeCharts(text, r, p, flags) {
     x12: v("asymptote.formula12"), x13: v("asymptote.formula13"),
     h: v("apex.analytic.y"), xa: v("apex.analytic.x"), l: v("impact.analytic.x"), t: v("impact.analytic.t"),
     thetad: v("impact.analytic.theta"), theta1: v("working.theta1"),
+    ta: v("apex.numeric.t"), vterm: fmtVterm(p.k),
   };
   for (const c of ["alpha1", "alpha2", "beta0", "beta1", "beta2"]) args[c] = v(`working.${c}`);
   return {
@@ -30,6 +31,7 @@ export function describeCharts(text, r, p, flags) {
     angle: text.t("desc.angle", args),
     approximation: text.t("desc.approximation", args),
     sweep: text.t("desc.sweep", args),
+    speed: text.t("desc.speed", { ...args, t: v("impact.numeric.t") }),
   };
 }
 

@@ -41,7 +41,7 @@ export const PARAMS = Object.freeze([
 export const FLAGS = Object.freeze(["vacuum", "compare"]);
 
 /** Every chart, in page order (canvas[data-chart], ?charts=). */
-export const CHARTS = Object.freeze(["trajectory", "angle", "approximation", "sweep"]);
+export const CHARTS = Object.freeze(["trajectory", "angle", "approximation", "sweep", "speed"]);
 
 /** The paper's projectiles (data-preset). */
 export const PROJECTILES = Object.freeze([
