@@ -171,20 +171,33 @@ fn npm_tool(rel: &str) -> Option<std::path::PathBuf> {
     file.is_file().then_some(file)
 }
 
-/// Runs `npm install` in `dir` unless `node_modules/playwright-core` exists.
+/// The packages `ensure_node_modules` checks for: the browser driver and the H5P player.
+const E2E_PACKAGES: &[&str] = &["playwright-core", "h5p-standalone"];
+
+/// Runs `npm install --ignore-scripts` in `dir` unless every one of `E2E_PACKAGES` is in
+/// its `node_modules`. No install script is needed, and h5p-standalone's preinstall
+/// (`npx only-allow yarn`) would refuse npm.
 pub fn ensure_node_modules(dir: &Path) -> Result<()> {
-    if dir.join("node_modules/playwright-core").is_dir() {
+    let missing = || {
+        E2E_PACKAGES
+            .iter()
+            .copied()
+            .filter(|p| !dir.join("node_modules").join(p).is_dir())
+            .collect::<Vec<_>>()
+    };
+    if missing().is_empty() {
         return Ok(());
     }
     let mut cmd = Command::new("npm");
-    cmd.args(["install", "--no-audit", "--no-fund"])
+    cmd.args(["install", "--ignore-scripts", "--no-audit", "--no-fund"])
         .current_dir(dir);
     util::run(&mut cmd)?;
-    if !dir.join("node_modules/playwright-core").is_dir() {
+    let still = missing();
+    if !still.is_empty() {
         return Err(format!(
-            "{}/node_modules/playwright-core missing after npm install; \
-             is playwright-core listed in package.json?",
-            dir.display()
+            "{}/node_modules lacks {} after npm install; are they listed in package.json?",
+            dir.display(),
+            still.join(", ")
         )
         .into());
     }

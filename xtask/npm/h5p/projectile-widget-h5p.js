@@ -1,0 +1,102 @@
+// H5P.ProjectileWidget: the H5P runnable of the projectile widget (library.json's only
+// preloadedJs). H5P hosts load library JS as classic scripts, so this file is one: it
+// defines the constructor H5P expects, and attach() imports the widget's ES module
+// (projectile-widget.js beside this file: the wasm as base64, the CSS, every catalog)
+// and mount()s it with the content's parameters (semantics.json: launch, charts, locale).
+// Copied into the package by xtask/npm/h5p.mjs, which checks LIBRARY against library.json.
+(function () {
+  "use strict";
+  var H5P = (window.H5P = window.H5P || {});
+  var LIBRARY = "H5P.ProjectileWidget-1.0";
+  var MODULE = "projectile-widget.js";
+  // Only set while this script runs: captured now, the fallback when H5P.getLibraryPath is
+  // missing. (Hosts that aggregate library JS serve this file from a cache folder, so the
+  // library path comes first.)
+  var scriptSrc = document.currentScript ? document.currentScript.src : document.baseURI;
+
+  function moduleUrl() {
+    // getLibraryPath may be relative to the page ("workspace/H5P.ProjectileWidget-1.0"); an
+    // import() in a classic script would resolve it against this script's URL, so resolve it
+    // against the document here.
+    var dir = typeof H5P.getLibraryPath === "function" ? H5P.getLibraryPath(LIBRARY) + "/" : scriptSrc;
+    return new URL(MODULE, new URL(dir, document.baseURI)).href;
+  }
+
+  /** mount() options from the content's parameters; names and lists come from the module. */
+  function optionsOf(params, mod) {
+    var launch = params.launch || {};
+    var shown = params.charts || {};
+    var options = {};
+    mod.PARAM_NAMES.forEach(function (name) {
+      if (typeof launch[name] === "number" && isFinite(launch[name])) options[name] = launch[name];
+    });
+    mod.FLAGS.forEach(function (name) {
+      if (typeof launch[name] === "boolean") options[name] = launch[name];
+    });
+    var charts = mod.CHARTS.filter(function (c) {
+      return shown[c] !== false;
+    });
+    // Every box unticked would leave no chart at all: show them all instead.
+    options.charts = charts.length ? charts : mod.CHARTS.slice();
+    if (typeof params.locale === "string" && params.locale) options.locale = params.locale;
+    return options;
+  }
+
+  function ProjectileWidget(params, contentId, extras) {
+    if (H5P.EventDispatcher) H5P.EventDispatcher.call(this);
+    this.params = params || {};
+    this.contentId = contentId;
+    this.extras = extras || {};
+    this.handle = null;
+    this.observer = null;
+    this.attached = 0;
+  }
+  if (H5P.EventDispatcher) {
+    ProjectileWidget.prototype = Object.create(H5P.EventDispatcher.prototype);
+    ProjectileWidget.prototype.constructor = ProjectileWidget;
+  }
+
+  /** H5P's runnable API: draw the widget into $container (a jQuery object). */
+  ProjectileWidget.prototype.attach = function ($container) {
+    var self = this;
+    var container = $container && $container.jquery ? $container.get(0) : $container;
+    var attempt = ++self.attached; // H5P may attach again; only the latest one mounts
+    self.detach();
+    container.classList.add("h5p-projectile-widget");
+    var el = document.createElement("div");
+    container.replaceChildren(el);
+    var resize = function () {
+      if (typeof self.trigger === "function") self.trigger("resize"); // iframe embeds: refit the frame
+    };
+    if (typeof ResizeObserver === "function") {
+      self.observer = new ResizeObserver(resize);
+      self.observer.observe(el);
+    }
+    import(moduleUrl())
+      .then(function (mod) {
+        if (attempt !== self.attached) return false;
+        self.handle = mod.mount(el, optionsOf(self.params, mod));
+        return self.handle.ready;
+      })
+      .then(resize)
+      .catch(function (err) {
+        // A module that did not load or parameters mount() refused: say so in the content.
+        var p = document.createElement("p");
+        p.className = "h5p-projectile-widget-error";
+        p.setAttribute("role", "alert");
+        p.textContent = "The projectile widget could not start: " + (err && err.message ? err.message : String(err));
+        container.replaceChildren(p);
+        if (window.console) console.error(err);
+      });
+  };
+
+  /** Release the widget (its DOM, listeners and wasm Widget) and the size observer. */
+  ProjectileWidget.prototype.detach = function () {
+    if (this.observer) this.observer.disconnect();
+    if (this.handle) this.handle.destroy();
+    this.observer = null;
+    this.handle = null;
+  };
+
+  H5P.ProjectileWidget = ProjectileWidget;
+})();
