@@ -14,6 +14,7 @@ mod native {
     use projectile_widget::physics::analytic::Analytic;
     use projectile_widget::physics::exact::Exact;
     use projectile_widget::physics::numeric::{Numeric, Sample};
+    use projectile_widget::physics::optimum::Optimum;
     use projectile_widget::physics::sweep::{self, Method, Sweep, SWEEP_POINTS, SWEEP_TOLERANCE};
     use projectile_widget::physics::{Launch, Trajectory};
     use projectile_widget::solution::solve;
@@ -120,6 +121,12 @@ mod native {
         group.finish();
     }
 
+    fn optimum(c: &mut Criterion) {
+        // The best angle of the Figure 4 launch, by both models (kept across theta0 steps).
+        let l = Launch::figure_4();
+        c.bench_function("optimum", |b| b.iter(|| Optimum::new(black_box(&l))));
+    }
+
     fn solve_full(c: &mut Criterion) {
         c.bench_function("solve_full", |b| {
             b.iter(|| {
@@ -141,7 +148,7 @@ mod native {
             .warm_up_time(Duration::from_secs(1))
             .measurement_time(Duration::from_secs(3))
             .sample_size(30);
-        targets = analytic_trajectory, rk4, exact, sweeps, solve_full
+        targets = analytic_trajectory, rk4, exact, sweeps, optimum, solve_full
     }
 }
 

@@ -32,6 +32,7 @@ mod native {
         let input = Input {
             scene,
             sweep,
+            optimum: None,
             probe: None,
             style: &out.style,
             text: &out.text,

@@ -7,13 +7,15 @@
 //!  "apex":{"analytic":{"x","y","t"},"numeric":{..},"exact":{..}},
 //!  "impact":{"analytic":{"x","t","theta"},"numeric":{..},"exact":{..}},
 //!  "at":[{"theta","analytic":{"x","y","t"},"exact":{"x","y","t"}}, ..],
-//!  "working":{"alpha1", .., "B3"}}
+//!  "working":{"alpha1", .., "B3"},
+//!  "optimum":{"analytic":{"theta0","range"},"exact":{"theta0","range"}}}
 //! ```
 //!
 //! Units: metres, seconds, degrees.
 
 use crate::physics::analytic::Coefficients;
 use crate::physics::literature::{formula_12, formula_13};
+use crate::physics::optimum::Optimum;
 use crate::physics::{Impact, Launch, Models, ParamError, Point, Reason, Trajectory};
 use crate::schema::{Interval, Values};
 use serde::Serialize;
@@ -71,6 +73,8 @@ pub struct Solution {
     pub at: Vec<AtTheta>,
     /// The coefficients behind (11), for the "working" panel.
     pub working: Coefficients,
+    /// The launch angle that maximises L for this V0, k, g and h0.
+    pub optimum: Optimum,
 }
 
 /// Why `solve` failed.
@@ -203,6 +207,19 @@ impl Solution {
     /// # Errors
     /// [`SolveError::At`] if an angle is not in (-90, theta0].
     pub fn of(models: &Models, at: &[f64]) -> Result<Solution, SolveError> {
+        Solution::with_optimum(models, at, Optimum::new(&models.launch))
+    }
+
+    /// As [`Solution::of`], with the best angle already known (it depends on V0,
+    /// k, g and h0 only: the widget keeps it across theta0 steps).
+    ///
+    /// # Errors
+    /// As [`Solution::of`].
+    pub fn with_optimum(
+        models: &Models,
+        at: &[f64],
+        optimum: Optimum,
+    ) -> Result<Solution, SolveError> {
         if at.len() > MAX_AT {
             return Err(SolveError::TooMany { given: at.len() });
         }
@@ -253,6 +270,7 @@ impl Solution {
             },
             at,
             working: models.analytic.coefficients(),
+            optimum,
         })
     }
 }

@@ -16,6 +16,7 @@ pub mod sweep;
 pub mod text;
 pub mod trajectory;
 
+use crate::physics::optimum::Optimum;
 use crate::physics::sweep::Sweep;
 use crate::probe::Probe;
 use plotters::coord::types::RangedCoordf64;
@@ -110,6 +111,8 @@ pub struct Input<'a> {
     pub scene: &'a scene::Scene,
     /// The x_as(theta0) sweep, if computed.
     pub sweep: Option<&'a Sweep>,
+    /// The best launch angle, if computed (marked on the sweep chart).
+    pub optimum: Option<&'a Optimum>,
     /// The probed point, marked on the trajectory.
     pub probe: Option<&'a Probe>,
     /// Colours and sizes.

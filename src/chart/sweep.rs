@@ -30,7 +30,7 @@ pub fn draw<DB: DrawingBackend>(
         .fold(0.0f64, |m, p| m.min(p.1))
         .max(-0.5 * hi);
     let (fg, ana, muted) = (style.foreground(), style.analytic(), style.muted());
-    let entries = [
+    let mut entries = vec![
         (
             text.get("chart.sweep.exact").to_string(),
             Swatch::Line(fg, 2.5),
@@ -45,6 +45,25 @@ pub fn draw<DB: DrawingBackend>(
             Swatch::Dotted(PURPLE, 2.5),
         ),
     ];
+    // On the page, the range L(theta0) and its best angle (the paper's figures
+    // draw x_as only: no optimum there).
+    let num = style.numeric();
+    if let Some(o) = input.optimum {
+        entries.push((
+            text.get("chart.sweep.range").to_string(),
+            Swatch::Line(num, 1.5),
+        ));
+        entries.push((
+            text.fill(
+                "chart.sweep.best",
+                &[
+                    ("theta0", &text.num(o.exact.theta0, 1)),
+                    ("l", &text.num(o.exact.range, 1)),
+                ],
+            ),
+            Swatch::Triangle(num),
+        ));
+    }
     let area = legend(root, style, &entries)?;
     let mut chart = axes(
         &area,
@@ -83,6 +102,17 @@ pub fn draw<DB: DrawingBackend>(
             .step_by(2)
             .map(|&p| Circle::new(p, dot, ana.filled())),
     )?;
+    if let Some(o) = input.optimum {
+        chart.draw_series(LineSeries::new(
+            sweep.range_analytic.iter().copied(),
+            style.line(num, 1.5),
+        ))?;
+        chart.draw_series(std::iter::once(TriangleMarker::new(
+            (o.exact.theta0, o.exact.range),
+            style.px(6.0) as i32,
+            num.filled(),
+        )))?;
+    }
     let (x11, _, x_ex) = scene.asymptote;
     chart.draw_series(std::iter::once(Circle::new(
         (th0, x_ex),

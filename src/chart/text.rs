@@ -43,6 +43,8 @@ pub const KEYS: &[&str] = &[
     "chart.sweep.f12",
     "chart.sweep.f13",
     "chart.sweep.marker",
+    "chart.sweep.range",
+    "chart.sweep.best",
     "chart.axis.t",
     "chart.axis.v",
     "chart.speed.vterm",

@@ -26,6 +26,7 @@ pub mod exact;
 pub mod literature;
 pub mod models;
 pub mod numeric;
+pub mod optimum;
 pub mod params;
 pub mod quadratic;
 pub mod quadrature;

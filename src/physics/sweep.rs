@@ -6,6 +6,7 @@ use super::exact::Exact;
 use super::literature::{formula_12, formula_13};
 use super::numeric::{Numeric, STEP_FRACTION};
 use super::params::{Launch, ParamError};
+use super::Trajectory;
 use serde::Serialize;
 
 /// Launch angles of the widget's sweep.
@@ -80,8 +81,8 @@ pub fn sweep(
 /// costs three times as much).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sweep {
-    /// (V0, k, g) the sweep was computed for.
-    pub key: (f64, f64, f64),
+    /// (V0, k, g, h0) the sweep was computed for.
+    pub key: (f64, f64, f64, f64),
     /// (theta0 deg, x_as) by quadrature.
     pub exact: Vec<(f64, f64)>,
     /// By (11).
@@ -90,6 +91,9 @@ pub struct Sweep {
     pub formula12: Vec<(f64, f64)>,
     /// By (13).
     pub formula13: Vec<(f64, f64)>,
+    /// The range L(theta0) by the analytic model (2 us an angle; the exact
+    /// model's 86 us would cost 8 ms for the curve).
+    pub range_analytic: Vec<(f64, f64)>,
 }
 
 impl Sweep {
@@ -102,6 +106,7 @@ impl Sweep {
             analytic: Vec::with_capacity(n),
             formula12: Vec::with_capacity(n),
             formula13: Vec::with_capacity(n),
+            range_analytic: Vec::with_capacity(n),
         };
         for th in theta0_grid(n) {
             let Ok(l) = launch.with_theta0(th) else {
@@ -114,6 +119,7 @@ impl Sweep {
                 .push((th, Method::Formula12.asymptote(&l, tolerance)));
             s.formula13
                 .push((th, Method::Formula13.asymptote(&l, tolerance)));
+            s.range_analytic.push((th, Analytic::new(&l).impact().x));
         }
         s
     }
@@ -123,11 +129,12 @@ impl Sweep {
         Sweep::new(launch, SWEEP_POINTS, SWEEP_TOLERANCE)
     }
 
-    fn key_of(launch: &Launch) -> (f64, f64, f64) {
-        (launch.v0(), launch.k(), launch.g())
+    fn key_of(launch: &Launch) -> (f64, f64, f64, f64) {
+        (launch.v0(), launch.k(), launch.g(), launch.h0())
     }
 
-    /// Whether this sweep belongs to the launch (theta0 does not matter).
+    /// Whether this sweep belongs to the launch (theta0 does not matter; h0
+    /// changes only L(theta0)).
     pub fn fits(&self, launch: &Launch) -> bool {
         self.key == Sweep::key_of(launch)
     }
@@ -136,7 +143,6 @@ impl Sweep {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::Trajectory;
 
     #[test]
     fn the_widget_sweep_matches_the_reference_to_its_tolerance() {

@@ -26,6 +26,7 @@ use crate::chart::text::Text;
 use crate::chart::trajectory::nearest_theta;
 use crate::chart::{ChartKind, Frame, Input, Style};
 use crate::export::{csv_file_name, trajectory_csv};
+use crate::physics::optimum::Optimum;
 use crate::physics::params::unit_words;
 use crate::physics::sweep::Sweep;
 use crate::physics::{Launch, Models, Reason};
@@ -223,6 +224,8 @@ pub struct Widget {
     sweep: Option<Sweep>,
     probe_theta: Option<f64>,
     frame: Option<Frame>,
+    /// The best angle, kept across theta0 steps (it depends on V0, k, g, h0).
+    optimum: Option<([f64; 4], Optimum)>,
     /// Test hook: fail the next redraw after its first chart.
     #[cfg(feature = "test-hooks")]
     fail_next_draw: bool,
@@ -276,6 +279,7 @@ impl Widget {
             sweep: None,
             probe_theta: None,
             frame: None,
+            optimum: None,
             #[cfg(feature = "test-hooks")]
             fail_next_draw: false,
         })
@@ -298,7 +302,14 @@ impl Widget {
             compare: field(&params, FLAGS[1]).is_truthy(),
         };
         let models = Models::new(&l);
-        let solution = Solution::of(&models, &[]).map_err(|e| js_error(&(&e).into()))?;
+        let key = Optimum::key_of(&l);
+        let optimum = match self.optimum {
+            Some((k, o)) if k == key => o,
+            _ => Optimum::new(&l),
+        };
+        self.optimum = Some((key, optimum));
+        let solution =
+            Solution::with_optimum(&models, &[], optimum).map_err(|e| js_error(&(&e).into()))?;
         let sweep = match self.sweep.take() {
             Some(s) if s.fits(&l) => Some(s),
             _ if self.wants_sweep() => Some(Sweep::widget(&l)),
@@ -368,6 +379,7 @@ impl Widget {
         let input = Input {
             scene,
             sweep: self.sweep.as_ref(),
+            optimum: self.optimum.as_ref().map(|(_, o)| o),
             probe: probed.as_ref(),
             style: &self.style,
             text: &self.text,

@@ -120,7 +120,24 @@ test("h0 launches from a height: farther and later than from the ground, cliff a
   assert.ok(await num("impact.exact.t") < t && await num("impact.exact.x") < l);
   const after = await canvasHashes(page);
   assert.notEqual(after.trajectory, before.trajectory, "the trajectory chart redraws without the cliff");
-  assert.equal(after.sweep, before.sweep, "x_as(theta0) does not depend on h0");
+  assert.notEqual(after.sweep, before.sweep, "the range L(theta0) on the sweep chart follows h0");
+  assert.equal(await readout(page, "asymptote.exact"), "294.7", "x_as does not depend on h0");
   await page.fill("input[type=text][name=h0]", "-1");
   assert.match(await page.textContent('[data-error="h0"]'), /^h0 must be between 0 and 1000 m, got -1\.$/);
+}));
+
+test("the best angle: below 45 degrees with drag, by both models, and the same as solve()", () => withPage(env, { path: "?v0=40&theta0=30&k=0.000625" }, async ({ page }) => {
+  const exact = Number(await readout(page, "optimum.exact.theta0"));
+  const analytic = Number(await readout(page, "optimum.analytic.theta0"));
+  assert.ok(exact > 38 && exact < 45, `exact best angle ${exact}`);
+  assert.ok(Math.abs(analytic - exact) < 0.5, `${analytic} vs ${exact}`);
+  const s = await page.evaluate(async () => (await import("./widget.js")).solve({ v0: 40, theta0: 30, k: 0.000625 }));
+  assert.equal(await readout(page, "optimum.exact.theta0"), s.optimum.exact.theta0.toFixed(2));
+  assert.ok(Math.abs(Number(await readout(page, "optimum.exact.range")) - s.optimum.exact.range) < 0.006);
+  // A theta0 step keeps it (it depends on V0, k, g and h0 only); h0 moves it down.
+  await page.fill("input[type=text][name=theta0]", "60");
+  await page.waitForFunction(() => document.querySelector('[data-readout="impact.exact.theta"]').textContent !== "");
+  assert.equal(Number(await readout(page, "optimum.exact.theta0")), exact);
+  await page.fill("input[type=text][name=h0]", "50");
+  await page.waitForFunction((e) => Number(document.querySelector('[data-readout="optimum.exact.theta0"]').textContent) < e, exact);
 }));

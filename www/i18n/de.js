@@ -128,6 +128,8 @@ export default {
   "chart.sweep.f12": "Formel (12)",
   "chart.sweep.f13": "Formel (13)",
   "chart.sweep.marker": " θ0 = {theta0}°: {x} m",
+  "chart.sweep.range": "Wurfweite L (10)",
+  "chart.sweep.best": "bester θ0 = {theta0}°: L = {l} m",
   "chart.axis.t": "t, s",
   "chart.axis.v": "V, m/s",
   "chart.speed.vterm": "V_term = {v} m/s",
@@ -142,6 +144,7 @@ export default {
   "desc.angle": "x(θ), während der Bahnwinkel von {theta0}° über 0° (Scheitel, x = {xa} m) und {thetad}° (Aufprall, x = {l} m) gegen −90° fällt; dabei nähert sich x nach (11) dem Wert {x11} m und nach RK4 dem Wert {xrk4} m.",
   "desc.approximation": "f(θ) = sinθ/cos²θ + ln tan(θ/2 + 45°) mit f2 (α1 = {alpha1}; α2 = {alpha2}) von θ0 = {theta0}° bis hinab zu θ1 = {theta1}° und f3 (β0 = {beta0}; β1 = {beta1}; β2 = {beta2}) unterhalb von θ1.",
   "desc.sweep": "Asymptote x_as in Abhängigkeit vom Abwurfwinkel θ0 von 0° bis 90° für V0 = {v0} m/s, k = {k} s²/m², aus der exakten Quadratur und den Formeln (11), (12), (13). Bei θ0 = {theta0}°: (11) {x11} m, (12) {x12} m, (13) {x13} m, exakt {xexact} m.",
+  "desc.sweep.best": " Auch die Wurfweite L nach (10) ist eingezeichnet: Sie ist bei θ0 = {theta0}° am größten (exakt), L = {l} m.",
   "desc.speed": "Geschwindigkeit über der Zeit nach RK4 und nach dem analytischen Modell für V0 = {v0} m/s, mit dem Scheitel bei t = {ta} s und dem Aufprall bei t = {t} s; sie nähert sich der Endgeschwindigkeit {vterm} m/s.",
 
   "probe.label": "Ablesewinkel θ, Grad",
@@ -195,6 +198,10 @@ export default {
   "results.T.sub": "Flugzeit",
   "results.thetad": "*θ*_{d}, °",
   "results.thetad.sub": "Auftreffwinkel",
+  "results.optimum.caption": "Bester Abwurfwinkel für diese *V*_{0}, *k*, *g* und *h*_{0} (das *θ*_{0} der größten Wurfweite)",
+  "results.optimum.theta0": "*θ*_{0}, °",
+  "results.optimum.range": "*L*, m",
+  "results.optimum.note": "Vom Boden aus und ohne Luftwiderstand wären es 45°.",
 
   "table.summary": "Datentabelle: Punkte der Bahnkurve, RK4 und analytisch",
   "table.caption": "Etwa {n} Punkte entlang der RK4-Bahnkurve (vom Abwurf bis zum Ende des berechneten Falls), mit den analytischen Werten (10) beim selben Bahnwinkel θ",
@@ -223,6 +230,8 @@ export default {
   "working.formula": "(11): *x*_{as} = *A*_{1} arctan(*b*_{3} / (2*b*_{1} cot *θ*_{0} − 1)) + *A*_{2} arctan(*b*_{4} / (1 − 2*b*_{1} cot *θ*_{1})) + *A*_{3} arccot((1 − 2*d*_{1} tan *θ*_{1}) / *d*_{2})",
 
   "live.summary": "Asymptote {x11} m nach Formel (11), exakt {xexact} m. Scheitelhöhe {h} m, Wurfweite {l} m, Flugzeit {t} s.",
+
+  "live.optimum": " Bester Abwurfwinkel {theta0}° für L = {l} m.",
 
   "alert.calc.title": "Die Berechnung ist fehlgeschlagen:",
   "alert.calc.text": "{error}. Das letzte gültige Ergebnis wird weiterhin angezeigt; ändern Sie einen Wert oder klicken Sie auf „Zurücksetzen“.",

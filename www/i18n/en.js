@@ -129,6 +129,8 @@ export default {
   "chart.sweep.f12": "formula (12)",
   "chart.sweep.f13": "formula (13)",
   "chart.sweep.marker": " θ0 = {theta0}°: {x} m",
+  "chart.sweep.range": "range L (10)",
+  "chart.sweep.best": "best θ0 = {theta0}°: L = {l} m",
   "chart.axis.t": "t, s",
   "chart.axis.v": "V, m/s",
   "chart.speed.vterm": "V_term = {v} m/s",
@@ -143,6 +145,7 @@ export default {
   "desc.angle": "x(θ) as the slope falls from {theta0}° through 0° (apex, x = {xa} m) and {thetad}° (impact, x = {l} m) towards −90°, where x approaches {x11} m by (11) and {xrk4} m by RK4.",
   "desc.approximation": "f(θ) = sinθ/cos²θ + ln tan(θ/2 + 45°) with f2 (α1 = {alpha1}, α2 = {alpha2}) from θ0 = {theta0}° down to θ1 = {theta1}°, and f3 (β0 = {beta0}, β1 = {beta1}, β2 = {beta2}) below θ1.",
   "desc.sweep": "Asymptote x_as against launch angle θ0 from 0° to 90° for V0 = {v0} m/s, k = {k} s²/m², by the exact quadrature and formulas (11), (12), (13). At θ0 = {theta0}°: (11) {x11} m, (12) {x12} m, (13) {x13} m, exact {xexact} m.",
+  "desc.sweep.best": " The range L by (10) is drawn too: it is longest at θ0 = {theta0}° (exact), L = {l} m.",
   "desc.speed": "Speed against time by RK4 and by the analytic model for V0 = {v0} m/s, with the apex at t = {ta} s and the impact at t = {t} s; it approaches the terminal speed {vterm} m/s.",
 
   "probe.label": "Probe angle θ, deg",
@@ -196,6 +199,10 @@ export default {
   "results.T.sub": "flight time",
   "results.thetad": "*θ*_{d}, deg",
   "results.thetad.sub": "impact angle",
+  "results.optimum.caption": "Best launch angle for this *V*_{0}, *k*, *g* and *h*_{0} (the *θ*_{0} of the longest range)",
+  "results.optimum.theta0": "*θ*_{0}, deg",
+  "results.optimum.range": "*L*, m",
+  "results.optimum.note": "From the ground without drag it would be 45°.",
 
   "table.summary": "Data table: points of the trajectory, RK4 and analytic",
   "table.caption": "About {n} points along the RK4 trajectory (launch to the end of the computed fall), with the analytic (10) values at the same slope angle θ",
@@ -224,6 +231,8 @@ export default {
   "working.formula": "(11): *x*_{as} = *A*_{1} arctan(*b*_{3} / (2*b*_{1} cot *θ*_{0} − 1)) + *A*_{2} arctan(*b*_{4} / (1 − 2*b*_{1} cot *θ*_{1})) + *A*_{3} arccot((1 − 2*d*_{1} tan *θ*_{1}) / *d*_{2})",
 
   "live.summary": "Asymptote {x11} m by formula (11), {xexact} m exact. Height {h} m, range {l} m, flight time {t} s.",
+
+  "live.optimum": " Best launch angle {theta0}° for L = {l} m.",
 
   "alert.calc.title": "The calculation failed:",
   "alert.calc.text": "{error}. The last valid result is still shown; change a value or press Reset.",

@@ -128,6 +128,8 @@ export default {
   "chart.sweep.f12": "fórmula (12)",
   "chart.sweep.f13": "fórmula (13)",
   "chart.sweep.marker": " θ0 = {theta0}°: {x} m",
+  "chart.sweep.range": "alcance L (10)",
+  "chart.sweep.best": "θ0 óptimo = {theta0}°: L = {l} m",
   "chart.axis.t": "t, s",
   "chart.axis.v": "V, m/s",
   "chart.speed.vterm": "V_term = {v} m/s",
@@ -142,6 +144,7 @@ export default {
   "desc.angle": "x(θ) mientras el ángulo de inclinación baja de {theta0}°, pasando por 0° (vértice, x = {xa} m) y {thetad}° (impacto, x = {l} m), hacia −90°, donde x tiende a {x11} m según (11) y a {xrk4} m según RK4.",
   "desc.approximation": "f(θ) = sinθ/cos²θ + ln tan(θ/2 + 45°) con f2 (α1 = {alpha1}; α2 = {alpha2}) desde θ0 = {theta0}° hasta θ1 = {theta1}°, y f3 (β0 = {beta0}; β1 = {beta1}; β2 = {beta2}) por debajo de θ1.",
   "desc.sweep": "Asíntota x_as en función del ángulo de lanzamiento θ0, de 0° a 90°, para V0 = {v0} m/s y k = {k} s²/m², según la cuadratura exacta y las fórmulas (11), (12) y (13). Para θ0 = {theta0}°: (11) {x11} m; (12) {x12} m; (13) {x13} m; exacta {xexact} m.",
+  "desc.sweep.best": " También se dibuja el alcance L por (10): es máximo en θ0 = {theta0}° (exacto), L = {l} m.",
   "desc.speed": "Velocidad en función del tiempo por RK4 y por el modelo analítico para V0 = {v0} m/s, con el vértice en t = {ta} s y el impacto en t = {t} s; se acerca a la velocidad límite de {vterm} m/s.",
 
   "probe.label": "Ángulo de consulta θ, grados",
@@ -195,6 +198,10 @@ export default {
   "results.T.sub": "tiempo de vuelo",
   "results.thetad": "*θ*_{d}, °",
   "results.thetad.sub": "ángulo de impacto",
+  "results.optimum.caption": "Ángulo de lanzamiento óptimo para estos *V*_{0}, *k*, *g* y *h*_{0} (el *θ*_{0} del mayor alcance)",
+  "results.optimum.theta0": "*θ*_{0}, °",
+  "results.optimum.range": "*L*, m",
+  "results.optimum.note": "Desde el suelo y sin resistencia del aire sería 45°.",
 
   "table.summary": "Tabla de datos: puntos de la trayectoria, RK4 y analíticos",
   "table.caption": "Unos {n} puntos a lo largo de la trayectoria RK4 (desde el lanzamiento hasta el final de la caída calculada), con los valores analíticos (10) para el mismo ángulo de inclinación θ",
@@ -223,6 +230,8 @@ export default {
   "working.formula": "(11): *x*_{as} = *A*_{1} arctan(*b*_{3} / (2*b*_{1} cot *θ*_{0} − 1)) + *A*_{2} arctan(*b*_{4} / (1 − 2*b*_{1} cot *θ*_{1})) + *A*_{3} arccot((1 − 2*d*_{1} tan *θ*_{1}) / *d*_{2})",
 
   "live.summary": "Asíntota: {x11} m según la fórmula (11) y {xexact} m exacta. Altura máxima: {h} m; alcance: {l} m; tiempo de vuelo: {t} s.",
+
+  "live.optimum": " Ángulo de lanzamiento óptimo {theta0}° para L = {l} m.",
 
   "alert.calc.title": "El cálculo ha fallado:",
   "alert.calc.text": "{error}. Se sigue mostrando el último resultado válido; cambie un valor o pulse Restablecer.",

@@ -129,6 +129,8 @@ export default {
   "chart.sweep.f12": "formule (12)",
   "chart.sweep.f13": "formule (13)",
   "chart.sweep.marker": " θ0 = {theta0}° : {x} m",
+  "chart.sweep.range": "portée L (10)",
+  "chart.sweep.best": "θ0 optimal = {theta0}° : L = {l} m",
   "chart.axis.t": "t, s",
   "chart.axis.v": "V, m/s",
   "chart.speed.vterm": "V_term = {v} m/s",
@@ -143,6 +145,7 @@ export default {
   "desc.angle": "x(θ) quand l'inclinaison décroît de {theta0}° en passant par 0° (sommet, x = {xa} m) et {thetad}° (impact, x = {l} m) vers −90°, où x tend vers {x11} m d'après (11) et {xrk4} m d'après RK4.",
   "desc.approximation": "f(θ) = sinθ/cos²θ + ln tan(θ/2 + 45°) avec f2 (α1 = {alpha1}, α2 = {alpha2}) de θ0 = {theta0}° jusqu'à θ1 = {theta1}°, et f3 (β0 = {beta0}, β1 = {beta1}, β2 = {beta2}) sous θ1.",
   "desc.sweep": "Asymptote x_as en fonction de l'angle de tir θ0, de 0° à 90°, pour V0 = {v0} m/s, k = {k} s²/m², par la quadrature exacte et les formules (11), (12), (13). Pour θ0 = {theta0}° : (11) {x11} m, (12) {x12} m, (13) {x13} m, valeur exacte {xexact} m.",
+  "desc.sweep.best": " La portée L par (10) est aussi tracée : elle est maximale pour θ0 = {theta0}° (exact), L = {l} m.",
   "desc.speed": "Vitesse en fonction du temps par RK4 et par le modèle analytique pour V0 = {v0} m/s, avec le sommet à t = {ta} s et l’impact à t = {t} s ; elle tend vers la vitesse limite de {vterm} m/s.",
 
   "probe.label": "Angle de lecture θ, degrés",
@@ -196,6 +199,10 @@ export default {
   "results.T.sub": "durée du vol",
   "results.thetad": "*θ*_{d}, °",
   "results.thetad.sub": "angle d'impact",
+  "results.optimum.caption": "Meilleur angle de tir pour ces *V*_{0}, *k*, *g* et *h*_{0} (le *θ*_{0} de la plus grande portée)",
+  "results.optimum.theta0": "*θ*_{0}, °",
+  "results.optimum.range": "*L*, m",
+  "results.optimum.note": "Depuis le sol et sans résistance de l’air, il serait de 45°.",
 
   "table.summary": "Tableau de données : points de la trajectoire, RK4 et analytiques",
   "table.caption": "Environ {n} points le long de la trajectoire RK4 (du lancement à la fin de la chute calculée), avec les valeurs analytiques (10) pour le même angle d'inclinaison θ",
@@ -224,6 +231,8 @@ export default {
   "working.formula": "(11) : *x*_{as} = *A*_{1} arctan(*b*_{3} / (2*b*_{1} cot *θ*_{0} − 1)) + *A*_{2} arctan(*b*_{4} / (1 − 2*b*_{1} cot *θ*_{1})) + *A*_{3} arccot((1 − 2*d*_{1} tan *θ*_{1}) / *d*_{2})",
 
   "live.summary": "Asymptote : {x11} m d'après la formule (11), {xexact} m par le calcul exact. Hauteur maximale {h} m, portée {l} m, durée du vol {t} s.",
+
+  "live.optimum": " Meilleur angle de tir {theta0}° pour L = {l} m.",
 
   "alert.calc.title": "Le calcul a échoué :",
   "alert.calc.text": "{error}. Le dernier résultat valide reste affiché ; modifiez une valeur ou cliquez sur Réinitialiser.",

@@ -90,6 +90,6 @@ export function readoutText(key, r, k) {
   if (err) return fmtPercent(relError(r, err[1]));
   const v = getPath(r, key);
   if (key.startsWith("working.")) return key === "working.theta1" ? fmtAngle(v) : fmtCoef(v);
-  if (key.endsWith(".theta")) return fmtAngle(v);
+  if (key.endsWith(".theta") || key.endsWith(".theta0")) return fmtAngle(v);
   return fmtMeasure(v);
 }

@@ -89,12 +89,29 @@ function working(text) {
         </details>`;
 }
 
+function optimumTable(text) {
+  const row = (model) => `
+                <tr><th scope="row">${text.html(`results.${model}`)}</th><td class="num" data-readout="optimum.${model}.theta0">—</td><td class="num" data-readout="optimum.${model}.range">—</td></tr>`;
+  return `
+          <div class="table-wrap">
+            <table class="readouts">
+              <caption>${text.html("results.optimum.caption")}</caption>
+              <thead>
+                <tr><th scope="col">${text.html("results.method")}</th><th scope="col" class="num">${text.html("results.optimum.theta0")}</th><th scope="col" class="num">${text.html("results.optimum.range")}</th></tr>
+              </thead>
+              <tbody>${row("analytic")}${row("exact")}
+              </tbody>
+            </table>
+            <p class="hint">${text.html("results.optimum.note")}</p>
+          </div>`;
+}
+
 /** The results panel. */
 export function resultsMarkup(id, text) {
   return `
       <section class="panel results" aria-labelledby="${id("results-heading")}">
         <h2 id="${id("results-heading")}">${text.html("results.heading")}</h2>
-        <div class="tables">${asymptoteTable(text)}${eventsTable(text)}
+        <div class="tables">${asymptoteTable(text)}${eventsTable(text)}${optimumTable(text)}
         </div>
         ${dataTable(text)}
         ${working(text)}

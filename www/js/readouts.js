@@ -20,6 +20,7 @@ export function describeCharts(text, r, p, flags) {
     h: v("apex.analytic.y"), xa: v("apex.analytic.x"), l: v("impact.analytic.x"), t: v("impact.analytic.t"),
     thetad: v("impact.analytic.theta"), theta1: v("working.theta1"),
     ta: v("apex.numeric.t"), vterm: fmtVterm(p.k),
+    best: v("optimum.exact.theta0"), lbest: v("optimum.exact.range"),
   };
   for (const c of ["alpha1", "alpha2", "beta0", "beta1", "beta2"]) args[c] = v(`working.${c}`);
   return {
@@ -30,7 +31,7 @@ export function describeCharts(text, r, p, flags) {
       text.t("desc.trajectory.table"),
     angle: text.t("desc.angle", args),
     approximation: text.t("desc.approximation", args),
-    sweep: text.t("desc.sweep", args),
+    sweep: text.t("desc.sweep", args) + text.t("desc.sweep.best", { theta0: args.best, l: args.lbest }),
     speed: text.t("desc.speed", { ...args, t: v("impact.numeric.t") }),
   };
 }
@@ -50,7 +51,7 @@ export function liveSummary(text, r) {
   return text.t("live.summary", {
     x11: v("asymptote.analytic"), xexact: v("asymptote.exact"),
     h: v("apex.exact.y"), l: v("impact.exact.x"), t: v("impact.exact.t"),
-  });
+  }) + text.t("live.optimum", { theta0: v("optimum.exact.theta0"), l: v("optimum.exact.range") });
 }
 
 /** Fill the data table (only while it is open). */
