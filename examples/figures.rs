@@ -33,6 +33,7 @@ mod native {
             scene,
             sweep,
             optimum: None,
+            kept: &[],
             probe: None,
             style: &out.style,
             text: &out.text,

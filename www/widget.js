@@ -14,6 +14,7 @@ import { Controls } from "./js/controls.js";
 import { SHOW_PROBLEM, defineElement } from "./js/element.js";
 import { Scope, errorText } from "./js/dom.js";
 import { Exporter } from "./js/export.js";
+import { KeptFlights } from "./js/kept.js";
 import { widgetMarkup } from "./js/markup.js";
 import { Messages } from "./js/messages.js";
 import {
@@ -97,8 +98,10 @@ class Instance {
     this.probe = new Probe(scope, text, widget, () => this.surface.schedule());
     this.exporter = new Exporter(scope, text, widget, () => this.lastGood, (title, why) =>
       this.messages.alert("calc", { title, text: why, dismissible: true }));
+    this.kept = new KeptFlights(scope, text, widget);
     this.controls.sync();
     this.controls.wire();
+    this.kept.wire();
     this.probe.wire(this.canvases.trajectory);
     this.start();
   }

@@ -113,6 +113,8 @@ pub struct Input<'a> {
     pub sweep: Option<&'a Sweep>,
     /// The best launch angle, if computed (marked on the sweep chart).
     pub optimum: Option<&'a Optimum>,
+    /// Flights kept for comparison, oldest first (drawn faded on the trajectory).
+    pub kept: &'a [scene::Kept],
     /// The probed point, marked on the trajectory.
     pub probe: Option<&'a Probe>,
     /// Colours and sizes.

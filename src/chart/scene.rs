@@ -16,6 +16,31 @@ pub const LINE_POINTS: usize = 400;
 /// Angles of the "compare" overlay: the paper's Figure 2.
 pub const COMPARE_ANGLES: [f64; 3] = [20.0, 50.0, 80.0];
 
+/// A flight the student kept, drawn faded behind the current one.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Kept {
+    /// Its launch (V0, theta0, k, g, h0).
+    pub values: crate::schema::Values,
+    /// Its RK4 polyline (x, y).
+    pub numeric: Vec<(f64, f64)>,
+    /// Its ground, y = -h0.
+    pub ground: f64,
+}
+
+impl Kept {
+    /// The current flight of a scene, to keep.
+    pub fn of(scene: &Scene) -> Self {
+        Kept {
+            values: *scene.launch.values(),
+            numeric: scene.main.numeric.clone(),
+            ground: scene.ground,
+        }
+    }
+}
+
+/// How many kept flights the trajectory chart shows (the oldest goes first).
+pub const MAX_KEPT: usize = 5;
+
 /// One launch's curves for the trajectory chart.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Curve {

@@ -31,6 +31,7 @@ pub const KEYS: &[&str] = &[
     "chart.trajectory.asymptote_label",
     "chart.trajectory.vacuum",
     "chart.trajectory.ground",
+    "chart.trajectory.kept",
     "chart.trajectory.compare",
     "chart.trajectory.compare_angle",
     "chart.angle.asymptote",

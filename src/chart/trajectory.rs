@@ -52,10 +52,16 @@ pub fn draw<DB: DrawingBackend>(
     let (x11, x_rk4, _) = scene.asymptote;
     let mut x_max = x11.max(x_rk4);
     let mut y_max = scene.apex.y;
-    for c in &scene.compare {
-        let top = c.numeric.iter().fold(0.0f64, |m, p| m.max(p.1));
+    let kept = input.kept;
+    for line in scene
+        .compare
+        .iter()
+        .map(|c| &c.numeric)
+        .chain(kept.iter().map(|k| &k.numeric))
+    {
+        let top = line.iter().fold(0.0f64, |m, p| m.max(p.1));
         y_max = y_max.max(top);
-        x_max = x_max.max(c.numeric.last().map_or(0.0, |p| p.0));
+        x_max = x_max.max(line.last().map_or(0.0, |p| p.0));
     }
     if !scene.vacuum.is_empty() {
         y_max = y_max.max(scene.vacuum.iter().fold(0.0f64, |m, p| m.max(p.1)));
@@ -63,8 +69,9 @@ pub fn draw<DB: DrawingBackend>(
     // Show a stretch below the launch level so the approach to the asymptote
     // is visible, and from a height, the ground below the cliff too.
     let ground = scene.ground;
+    let lowest = kept.iter().fold(ground, |m, k| m.min(k.ground));
     let cliff = ground < 0.0;
-    let y_min = (-0.45 * y_max.max(0.25 * x_max)).min(ground - 0.08 * (y_max - ground));
+    let y_min = (-0.45 * y_max.max(0.25 * x_max)).min(lowest - 0.08 * (y_max - lowest));
     // From a height, a strip left of x = 0 shows the cliff's face.
     let x_min = if cliff { -0.04 * x_max } else { 0.0 };
     let xr = x_min..x_max * 1.06;
@@ -127,6 +134,13 @@ pub fn draw<DB: DrawingBackend>(
             Swatch::Line(muted, 3.0),
         ));
     }
+    let faded = muted.mix(0.55);
+    if !kept.is_empty() {
+        entries.push((
+            text.fill("chart.trajectory.kept", &[("n", &kept.len().to_string())]),
+            Swatch::Line(muted, 2.0),
+        ));
+    }
     let area = legend(root, style, &entries)?;
     let mut chart = axes(
         &area,
@@ -155,6 +169,23 @@ pub fn draw<DB: DrawingBackend>(
 
     let floor = yr.start;
     let dot = style.px(if narrow { 2.0 } else { 2.5 });
+    // Kept flights, faded, each numbered at its last visible point.
+    for (i, k) in kept.iter().enumerate() {
+        let line = clip_below(&k.numeric, floor);
+        let pen = ShapeStyle {
+            color: faded,
+            filled: false,
+            stroke_width: style.px(2.0),
+        };
+        chart.draw_series(LineSeries::new(line.iter().copied(), pen))?;
+        if let Some(&end) = line.last() {
+            chart.draw_series(std::iter::once(Text::new(
+                (i + 1).to_string(),
+                end,
+                style.font(11.0).color(&muted),
+            )))?;
+        }
+    }
     for c in &scene.compare {
         chart.draw_series(LineSeries::new(
             clip_below(&c.numeric, floor),

@@ -21,7 +21,7 @@
 
 mod canvas;
 
-use crate::chart::scene::{Overlays, Scene};
+use crate::chart::scene::{Kept, Overlays, Scene, MAX_KEPT};
 use crate::chart::text::Text;
 use crate::chart::trajectory::nearest_theta;
 use crate::chart::{ChartKind, Frame, Input, Style};
@@ -226,6 +226,8 @@ pub struct Widget {
     frame: Option<Frame>,
     /// The best angle, kept across theta0 steps (it depends on V0, k, g, h0).
     optimum: Option<([f64; 4], Optimum)>,
+    /// Flights kept for comparison, oldest first, at most `MAX_KEPT`.
+    kept: Vec<Kept>,
     /// Test hook: fail the next redraw after its first chart.
     #[cfg(feature = "test-hooks")]
     fail_next_draw: bool,
@@ -280,6 +282,7 @@ impl Widget {
             probe_theta: None,
             frame: None,
             optimum: None,
+            kept: Vec::new(),
             #[cfg(feature = "test-hooks")]
             fail_next_draw: false,
         })
@@ -380,6 +383,7 @@ impl Widget {
             scene,
             sweep: self.sweep.as_ref(),
             optimum: self.optimum.as_ref().map(|(_, o)| o),
+            kept: &self.kept,
             probe: probed.as_ref(),
             style: &self.style,
             text: &self.text,
@@ -421,6 +425,41 @@ impl Widget {
 
 #[wasm_bindgen]
 impl Widget {
+    /// Keeps the current flight (at most five: the oldest goes), redraws the
+    /// trajectory, and returns the kept launches, oldest first:
+    /// `[{v0, theta0, k, g, h0}]`.
+    ///
+    /// # Errors
+    /// If the chart cannot be redrawn.
+    pub fn keep(&mut self) -> Result<JsValue, JsValue> {
+        if let Some(scene) = &self.scene {
+            if self.kept.len() == MAX_KEPT {
+                self.kept.remove(0);
+            }
+            self.kept.push(Kept::of(scene));
+        }
+        self.draw(Some(ChartKind::Trajectory))?;
+        self.kept_list()
+    }
+
+    /// Forgets the kept flights and redraws the trajectory.
+    ///
+    /// # Errors
+    /// If the chart cannot be redrawn.
+    pub fn clear_kept(&mut self) -> Result<(), JsValue> {
+        self.kept.clear();
+        self.draw(Some(ChartKind::Trajectory))
+    }
+
+    /// The kept launches, oldest first: `[{v0, theta0, k, g, h0}]`.
+    ///
+    /// # Errors
+    /// Never in practice (serialisation of plain numbers).
+    pub fn kept_list(&self) -> Result<JsValue, JsValue> {
+        let list: Vec<_> = self.kept.iter().map(|k| k.values).collect();
+        to_js(&list)
+    }
+
     /// The RK4 state and the analytic x, y, t at slope angle `theta_deg`
     /// (clamped to the flight), marked on the trajectory chart; `undefined`
     /// clears the probe.

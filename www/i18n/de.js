@@ -82,6 +82,10 @@ export default {
   "action.export-png": "PNG speichern",
   "action.export-png.aria": "PNG des Diagramms {chart} speichern",
   "action.dismiss": "Schließen",
+  "action.keep": "Diesen Flug behalten",
+  "action.clear-kept": "Behaltene Flüge löschen",
+  "kept.label": "Behaltene Flüge (blass und nummeriert in der Bahnkurve)",
+  "kept.item": "{n}: V0 = {v0} m/s, θ0 = {theta0}°, k = {k} s²/m², h0 = {h0} m",
 
   "charts.aria": "Diagramme",
   "chart.trajectory.title": "Bahnkurve *y*(*x*)",
@@ -116,6 +120,7 @@ export default {
   "chart.trajectory.asymptote_label": "x_as = {x} m (11)",
   "chart.trajectory.vacuum": "Vakuumparabel",
   "chart.trajectory.ground": "Boden y = −{h} m",
+  "chart.trajectory.kept": "behalten 1–{n}",
   "chart.trajectory.compare": "θ0 = {angles}",
   "chart.trajectory.compare_angle": "{angle}°",
   "chart.angle.asymptote": "x_as = {x} m",

@@ -83,6 +83,10 @@ export default {
   "action.export-png": "Save PNG",
   "action.export-png.aria": "Save PNG of the {chart} chart",
   "action.dismiss": "Dismiss",
+  "action.keep": "Keep this flight",
+  "action.clear-kept": "Clear kept flights",
+  "kept.label": "Kept flights, drawn faded and numbered on the trajectory",
+  "kept.item": "{n}: V0 = {v0} m/s, θ0 = {theta0}°, k = {k} s²/m², h0 = {h0} m",
 
   "charts.aria": "Charts",
   "chart.trajectory.title": "Trajectory *y*(*x*)",
@@ -117,6 +121,7 @@ export default {
   "chart.trajectory.asymptote_label": "x_as = {x} m (11)",
   "chart.trajectory.vacuum": "vacuum parabola",
   "chart.trajectory.ground": "ground y = −{h} m",
+  "chart.trajectory.kept": "kept flights 1–{n}",
   "chart.trajectory.compare": "θ0 = {angles}",
   "chart.trajectory.compare_angle": "{angle}°",
   "chart.angle.asymptote": "x_as = {x} m",

@@ -82,6 +82,10 @@ export default {
   "action.export-png": "Guardar PNG",
   "action.export-png.aria": "Guardar PNG del gráfico de {chart}",
   "action.dismiss": "Cerrar",
+  "action.keep": "Guardar este vuelo",
+  "action.clear-kept": "Borrar los vuelos guardados",
+  "kept.label": "Vuelos guardados (atenuados y numerados en la trayectoria)",
+  "kept.item": "{n}: V0 = {v0} m/s, θ0 = {theta0}°, k = {k} s²/m², h0 = {h0} m",
 
   "charts.aria": "Gráficos",
   "chart.trajectory.title": "Trayectoria *y*(*x*)",
@@ -116,6 +120,7 @@ export default {
   "chart.trajectory.asymptote_label": "x_as = {x} m (11)",
   "chart.trajectory.vacuum": "parábola en vacío",
   "chart.trajectory.ground": "suelo y = −{h} m",
+  "chart.trajectory.kept": "guardados 1–{n}",
   "chart.trajectory.compare": "θ0 = {angles}",
   "chart.trajectory.compare_angle": "{angle}°",
   "chart.angle.asymptote": "x_as = {x} m",

@@ -83,6 +83,10 @@ export default {
   "action.export-png": "Enregistrer en PNG",
   "action.export-png.aria": "Enregistrer en PNG le graphique {chart}",
   "action.dismiss": "Fermer",
+  "action.keep": "Garder ce vol",
+  "action.clear-kept": "Effacer les vols gardés",
+  "kept.label": "Vols gardés (estompés et numérotés sur la trajectoire)",
+  "kept.item": "{n} : V0 = {v0} m/s, θ0 = {theta0}°, k = {k} s²/m², h0 = {h0} m",
 
   "charts.aria": "Graphiques",
   "chart.trajectory.title": "Trajectoire *y*(*x*)",
@@ -117,6 +121,7 @@ export default {
   "chart.trajectory.asymptote_label": "x_as = {x} m (11)",
   "chart.trajectory.vacuum": "parabole dans le vide",
   "chart.trajectory.ground": "sol y = −{h} m",
+  "chart.trajectory.kept": "gardés 1–{n}",
   "chart.trajectory.compare": "θ0 = {angles}",
   "chart.trajectory.compare_angle": "{angle}°",
   "chart.angle.asymptote": "x_as = {x} m",

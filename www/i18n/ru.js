@@ -82,6 +82,10 @@ export default {
   "action.export-png": "Сохранить PNG",
   "action.export-png.aria": "Сохранить PNG графика «{chart}»",
   "action.dismiss": "Закрыть",
+  "action.keep": "Сохранить этот полёт",
+  "action.clear-kept": "Убрать сохранённые полёты",
+  "kept.label": "Сохранённые полёты (бледные, с номерами на траектории)",
+  "kept.item": "{n}: V0 = {v0} м/с, θ0 = {theta0}°, k = {k} с²/м², h0 = {h0} м",
 
   "charts.aria": "Графики",
   "chart.trajectory.title": "Траектория *y*(*x*)",
@@ -116,6 +120,7 @@ export default {
   "chart.trajectory.asymptote_label": "x_as = {x} м (11)",
   "chart.trajectory.vacuum": "парабола в вакууме",
   "chart.trajectory.ground": "земля y = −{h} м",
+  "chart.trajectory.kept": "сохранённые 1–{n}",
   "chart.trajectory.compare": "θ0 = {angles}",
   "chart.trajectory.compare_angle": "{angle}°",
   "chart.angle.asymptote": "x_as = {x} м",

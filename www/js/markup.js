@@ -57,6 +57,17 @@ function probeMarkup(id, text) {
         </div>`;
 }
 
+function keptMarkup(text) {
+  return `
+        <div class="kept" data-kept-panel>
+          <div class="button-row">
+            <button type="button" class="small" data-action="keep">${text.html("action.keep")}</button>
+            <button type="button" class="small" data-action="clear-kept" hidden>${text.html("action.clear-kept")}</button>
+          </div>
+          <ol class="kept-list" data-kept aria-label="${text.html("kept.label")}" hidden></ol>
+        </div>`;
+}
+
 function chartMarkup(id, name, text) {
   return `
       <figure class="chart" data-figure="${name}" aria-labelledby="${id(`${name}-heading`)}">
@@ -66,7 +77,7 @@ function chartMarkup(id, name, text) {
         </div>
         <div class="canvas-frame"><canvas data-chart="${name}" role="img" aria-labelledby="${id(`${name}-heading`)}" aria-describedby="${id(`${name}-desc`)}" width="600" height="450"></canvas></div>
         <figcaption>${text.html(`chart.${name}.caption`)}</figcaption>
-        ${name === "trajectory" ? probeMarkup(id, text) : ""}
+        ${name === "trajectory" ? keptMarkup(text) + probeMarkup(id, text) : ""}
         <p id="${id(`${name}-desc`)}" class="chart-desc" data-desc="${name}">${text.html("chart.loading")}</p>
       </figure>`;
 }

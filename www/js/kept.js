@@ -1,0 +1,46 @@
+// Kept flights: "Keep this flight" keeps the current one (at most five, drawn faded and
+// numbered on the trajectory by the wasm), "Clear kept flights" forgets them, and an
+// ordered list says which launch each number is, for every reader.
+import { fmtPlain } from "./format.js";
+
+export class KeptFlights {
+  /** `widget()` returns the wasm Widget or null. */
+  constructor(scope, text, widget) {
+    Object.assign(this, { scope, text, widget });
+  }
+
+  wire() {
+    this.scope.$('[data-action="keep"]')?.addEventListener("click", () => this.run((w) => w.keep()));
+    this.scope.$('[data-action="clear-kept"]')?.addEventListener("click", () => this.run((w) => {
+      w.clear_kept();
+      return [];
+    }));
+  }
+
+  run(action) {
+    const w = this.widget();
+    if (!w) return;
+    let list;
+    try {
+      list = action(w);
+    } catch {
+      list = [];
+    }
+    this.show(Array.isArray(list) ? list : []);
+  }
+
+  show(list) {
+    const { scope, text } = this;
+    const ol = scope.$("[data-kept]");
+    if (!ol) return;
+    ol.replaceChildren(...list.map((p, i) => {
+      const li = document.createElement("li");
+      li.textContent = text.num(text.t("kept.item", {
+        n: i + 1, v0: fmtPlain(p.v0), theta0: fmtPlain(p.theta0), k: fmtPlain(p.k), h0: fmtPlain(p.h0),
+      }));
+      return li;
+    }));
+    ol.hidden = list.length === 0;
+    scope.$('[data-action="clear-kept"]').hidden = list.length === 0;
+  }
+}
