@@ -67,6 +67,7 @@ mod native {
             Overlays {
                 vacuum: false,
                 compare: true,
+                twoterm: false,
             },
         );
         svg(

@@ -342,3 +342,31 @@ fn vertical_fall_matches_the_quadrature_below_vertical() {
         }
     }
 }
+
+#[test]
+fn two_term_continued_drifts_below_theta1_as_figure_2_shows() {
+    // (6)-(8) with f2 all the way down equal (10) above theta1, and drift from
+    // the exact solution below it: this is why section 4 adds f3.
+    for l in [
+        Launch::new(80.0, 50.0, 0.000625, 9.81).unwrap(),
+        Launch::figure_4(),
+    ] {
+        let (a, e) = (Analytic::new(&l), Exact::new(&l));
+        let th1 = a.theta1();
+        for th in [l.theta0() * 0.5, 0.0, th1 * 0.5, th1 + 1e-9] {
+            let (two, ten) = (a.state_two_term(th), a.state(th));
+            assert!(
+                (two[0] - ten[0]).abs() <= 1e-9 * ten[0].abs().max(1.0),
+                "{th}"
+            );
+        }
+        let deep = (-85.0f64).to_radians();
+        let two = a.state_two_term(deep)[0];
+        let ten = a.x(deep);
+        let exact = e.x(deep);
+        assert!(
+            rel(two, exact) > 3.0 * rel(ten, exact),
+            "two-term {two}, (10) {ten}, exact {exact}"
+        );
+    }
+}

@@ -260,7 +260,7 @@ class Instance {
 /**
  * Build a widget inside `element`.
  *
- * options: {v0, theta0, k, g, h0, vacuum, compare, charts, locale, onChange}
+ * options: {v0, theta0, k, g, h0, vacuum, compare, twoterm, charts, locale, onChange}
  *   charts    subset of CHARTS (default: all)
  *   locale    a language of js/locales.js ("ru", "de-AT", …); an unknown one is
  *             ignored and the browser's languages decide, then English
@@ -270,7 +270,7 @@ class Instance {
  * Returns a handle {set(params), get(), destroy(), ready, element}:
  *   set(params)  validates (throws an Error with param, reason, value, min, max
  *                and a message naming the parameter; state kept), then redraws
- *   get()        the current parameters {v0, theta0, k, g, vacuum, compare}
+ *   get()        the current parameters {v0, theta0, k, g, h0, vacuum, compare, twoterm}
  *   destroy()    removes the DOM, listeners and the wasm instance
  *   ready        Promise<boolean>: true once the first result is drawn,
  *                false if WebAssembly could not be loaded

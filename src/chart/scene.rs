@@ -123,6 +123,9 @@ pub struct Scene {
     pub compare: Vec<Curve>,
     /// The vacuum parabola (empty unless asked for).
     pub vacuum: Vec<(f64, f64)>,
+    /// The two-term (6)-(8) trajectory at the RK4 samples' angles (empty
+    /// unless asked for).
+    pub two_term: Vec<(f64, f64)>,
     /// x_as by (11), RK4 and quadrature.
     pub asymptote: (f64, f64, f64),
     /// Apex and impact (RK4).
@@ -163,6 +166,19 @@ pub struct Overlays {
     pub vacuum: bool,
     /// theta0 = 20, 50, 80 degrees (Figure 2).
     pub compare: bool,
+    /// The two-term approximation (6)-(8) continued below theta1.
+    pub twoterm: bool,
+}
+
+impl Overlays {
+    /// The overlays named by the schema's flags that `on` reports set.
+    pub fn from_flags(on: impl Fn(&str) -> bool) -> Self {
+        Overlays {
+            vacuum: on("vacuum"),
+            compare: on("compare"),
+            twoterm: on("twoterm"),
+        }
+    }
 }
 
 impl Scene {
@@ -171,6 +187,16 @@ impl Scene {
         let l = models.launch;
         let (a, n) = (&models.analytic, &models.numeric);
         let main = Curve::new(a, n);
+        let two_term = if overlays.twoterm {
+            polyline(&n.samples)
+                .map(|s| {
+                    let p = a.state_two_term(s.theta);
+                    (p[0], p[1])
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
         let compare = if overlays.compare {
             COMPARE_ANGLES
                 .iter()
@@ -224,6 +250,7 @@ impl Scene {
             main,
             compare,
             vacuum,
+            two_term,
             asymptote: (a.asymptote_11(), n.asymptote, models.exact.asymptote()),
             apex: n.apex,
             impact_x: n.impact.x,
@@ -295,9 +322,11 @@ mod tests {
             Overlays {
                 vacuum: true,
                 compare: true,
+                twoterm: true,
             },
         );
         assert_eq!(s.compare.len(), 3);
+        assert_eq!(s.two_term.len(), s.main.numeric.len());
         assert!(!s.vacuum.is_empty() && !s.f2.is_empty() && !s.f3.is_empty());
         assert!((50..=70).contains(&s.main.analytic.len()));
         assert!(s.f_floor < s.theta1 && s.f_floor > -89.5);

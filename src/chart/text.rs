@@ -32,6 +32,7 @@ pub const KEYS: &[&str] = &[
     "chart.trajectory.vacuum",
     "chart.trajectory.ground",
     "chart.trajectory.kept",
+    "chart.trajectory.twoterm",
     "chart.trajectory.compare",
     "chart.trajectory.compare_angle",
     "chart.angle.asymptote",

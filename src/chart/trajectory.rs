@@ -30,7 +30,7 @@ impl Frame {
         )
     }
 }
-use super::{axes, clip_below, legend, Swatch};
+use super::{axes, clip_below, legend, Swatch, GREEN};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -71,7 +71,10 @@ pub fn draw<DB: DrawingBackend>(
     let ground = scene.ground;
     let lowest = kept.iter().fold(ground, |m, k| m.min(k.ground));
     let cliff = ground < 0.0;
-    let y_min = (-0.45 * y_max.max(0.25 * x_max)).min(lowest - 0.08 * (y_max - lowest));
+    // The two-term overlay drifts only on the way down towards -90 deg: a window
+    // six apex heights deep shows it leave RK4 and cross the asymptote of (11).
+    let depth = if scene.two_term.is_empty() { 0.45 } else { 6.0 };
+    let y_min = (-depth * y_max.max(0.25 * x_max)).min(lowest - 0.08 * (y_max - lowest));
     // From a height, a strip left of x = 0 shows the cliff's face.
     let x_min = if cliff { -0.04 * x_max } else { 0.0 };
     let xr = x_min..x_max * 1.06;
@@ -110,6 +113,12 @@ pub fn draw<DB: DrawingBackend>(
         entries.push((
             text.get("chart.trajectory.vacuum").to_string(),
             Swatch::Dashed(muted, 1.5),
+        ));
+    }
+    if !scene.two_term.is_empty() {
+        entries.push((
+            text.get("chart.trajectory.twoterm").to_string(),
+            Swatch::Dashed(GREEN, 2.0),
         ));
     }
     if !scene.compare.is_empty() {
@@ -207,6 +216,14 @@ pub fn draw<DB: DrawingBackend>(
                 style.font(11.0).color(&muted),
             )))?;
         }
+    }
+    if !scene.two_term.is_empty() {
+        chart.draw_series(DashedLineSeries::new(
+            clip_below(&scene.two_term, floor),
+            style.px(7.0),
+            style.px(4.0),
+            style.line(GREEN, 2.0),
+        ))?;
     }
     if !scene.vacuum.is_empty() {
         chart.draw_series(DashedLineSeries::new(

@@ -333,6 +333,19 @@ impl Analytic {
         }
     }
 
+    /// (x, y, t) at theta by the two-term approximation alone: (6)-(8) with f2
+    /// continued below theta1 down to -90 deg (the paper's Figure 2, where the
+    /// drift that makes section 4 necessary "can be seen"). Equal to
+    /// [`Analytic::state`] on [theta1, theta0].
+    pub fn state_two_term(&self, theta: f64) -> [f64; 3] {
+        let u = theta.tan();
+        if theta >= 0.0 {
+            self.piece1(u)
+        } else {
+            add(self.at0, self.piece2(u))
+        }
+    }
+
     /// The approximation of f used on the interval holding theta: f2 on
     /// [theta1, theta0], f3 below theta1.
     pub fn f_approx(&self, theta: f64) -> f64 {

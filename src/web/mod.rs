@@ -300,10 +300,7 @@ impl Widget {
     pub fn set(&mut self, params: JsValue) -> Result<JsValue, JsValue> {
         only_known(&params, &names_with(&FLAGS))?;
         let l = launch(&params)?;
-        let overlays = Overlays {
-            vacuum: field(&params, FLAGS[0]).is_truthy(),
-            compare: field(&params, FLAGS[1]).is_truthy(),
-        };
+        let overlays = Overlays::from_flags(|name| field(&params, name).is_truthy());
         let models = Models::new(&l);
         let key = Optimum::key_of(&l);
         let optimum = match self.optimum {

@@ -141,3 +141,14 @@ test("the best angle: below 45 degrees with drag, by both models, and the same a
   await page.fill("input[type=text][name=h0]", "50");
   await page.waitForFunction((e) => Number(document.querySelector('[data-readout="optimum.exact.theta0"]').textContent) < e, exact);
 }));
+
+test("twoterm=1 draws (6)-(8) continued below theta1, says so, and keeps it in the URL", () => withPage(env, { path: "?twoterm=1&v0=80&theta0=50" }, async ({ page }) => {
+  assert.equal(await page.isChecked("input[type=checkbox][name=twoterm]"), true);
+  assert.match(await page.textContent('[data-desc="trajectory"]'), /\(6\)–\(8\) is drawn on to −90°/);
+  const on = (await canvasHashes(page)).trajectory;
+  await page.uncheck("input[type=checkbox][name=twoterm]");
+  await page.waitForFunction(() => !document.querySelector('[data-desc="trajectory"]').textContent.includes("(6)–(8)"));
+  assert.notEqual((await canvasHashes(page)).trajectory, on);
+  await page.check("input[type=checkbox][name=twoterm]");
+  await page.waitForFunction(() => location.search.includes("twoterm=1"));
+}));

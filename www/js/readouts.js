@@ -28,6 +28,7 @@ export function describeCharts(text, r, p, flags) {
       (p.h0 > 0 ? text.t("desc.trajectory.height", { h0: fmtPlain(p.h0) }) : "") +
       (flags.vacuum ? text.t("desc.trajectory.vacuum") : "") +
       (flags.compare ? text.t("desc.trajectory.compare") : "") +
+      (flags.twoterm ? text.t("desc.trajectory.twoterm") : "") +
       text.t("desc.trajectory.table"),
     angle: text.t("desc.angle", args),
     approximation: text.t("desc.approximation", args),

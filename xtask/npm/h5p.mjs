@@ -78,7 +78,7 @@ function semantics(code) {
 // ---- the package ---------------------------------------------------------------------
 
 const json = (v) => Buffer.from(`${JSON.stringify(v, null, 2)}\n`);
-const fig6 = { v0: 55, theta0: 30, k: 0.000625, g: 9.81, h0: 0, vacuum: false, compare: false };
+const fig6 = { v0: 55, theta0: 30, k: 0.000625, g: 9.81, h0: 0, ...Object.fromEntries(FLAGS.map((f) => [f, false])) };
 const entry = readFileSync(join(root, "xtask/npm/h5p/projectile-widget-h5p.js"));
 if (!entry.includes(`"${LIBRARY}"`)) throw new Error(`xtask/npm/h5p/projectile-widget-h5p.js must name ${LIBRARY}`);
 
