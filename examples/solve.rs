@@ -76,6 +76,12 @@ fn run(args: &[String]) -> Result<Outcome, String> {
         ));
     }
     for (p, text) in Param::ALL.iter().zip(&positional) {
+        if given[*p as usize] {
+            return Err(format!(
+                "{} is given twice (by name and by position)",
+                p.name()
+            ));
+        }
         values[*p] = number(p.name(), text)?;
         given[*p as usize] = true;
     }

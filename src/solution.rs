@@ -2,7 +2,7 @@
 //! the widget's JavaScript `solve()` (a plain JS object): same type, same schema.
 //!
 //! ```text
-//! {"params":{"v0","theta0","k","g"},
+//! {"params":{"v0","theta0","k","g","h0"},
 //!  "asymptote":{"analytic","numeric","exact","formula12","formula13"},
 //!  "apex":{"analytic":{"x","y","t"},"numeric":{..},"exact":{..}},
 //!  "impact":{"analytic":{"x","t","theta"},"numeric":{..},"exact":{..}},

@@ -370,3 +370,11 @@ fn two_term_continued_drifts_below_theta1_as_figure_2_shows() {
         );
     }
 }
+
+#[test]
+fn figure_4_from_ten_metres() {
+    // The simulator issue's known answer: the Figure 4 launch from h0 = 10 m lands,
+    // by the exact model, at L = 255.32 m with theta_d = -74.84 deg.
+    let e = Exact::new(&Launch::figure_4().with_h0(10.0).unwrap()).impact();
+    assert_eq!(format!("{:.2} {:.2}", e.x, e.theta), "255.32 -74.84");
+}

@@ -88,7 +88,9 @@ function writeUrl() {
 
 // ----- embed code -----
 function embedSnippet() {
-  const src = new URL(window.location.pathname, window.location.origin);
+  // From the page's own address (an offline file:// page has an opaque origin).
+  const src = new URL(window.location.href);
+  src.hash = "";
   src.search = queryFor(current, { embed: true, charts, locale });
   return `<iframe src="${escapeHtml(src.href)}" width="100%" height="900" ` +
     `title="${escapeHtml(text.t("embed.title"))}" loading="lazy" style="border:0"></iframe>`;

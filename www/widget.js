@@ -59,10 +59,19 @@ class Instance {
     this.root.classList.add("pw");
     this.root.dataset.state = "loading";
     // The catalog first (English is built in; another language is one import), then the DOM.
+    this.pending = new Map(); // problems reported before the DOM exists, by parameter
     loadText(locale).catch(() => english).then((text) => {
       if (this.destroyed) return;
       this.text = text;
-      this.build();
+      try {
+        this.build();
+      } catch (e) {
+        this.root.dataset.state = "error";
+        this.readyResolve(false);
+        setTimeout(() => {
+          throw e; // a bug: report it like any uncaught error
+        });
+      }
     });
   }
 
@@ -103,6 +112,8 @@ class Instance {
     this.controls.wire();
     this.kept.wire();
     this.probe.wire(this.canvases.trajectory);
+    for (const p of this.pending.values()) this.showProblem(p);
+    this.pending.clear();
     this.start();
   }
 
@@ -111,7 +122,8 @@ class Instance {
     try {
       const wasm = await loadWasm(text);
       if (this.destroyed) return;
-      this.widget = new wasm.Widget(this.canvases, text.catalog);
+      // English under the translation: a chart word it lacks is drawn in English.
+      this.widget = new wasm.Widget(this.canvases, { ...english.catalog, ...text.catalog });
     } catch (e) {
       if (this.destroyed) return;
       this.root.dataset.state = "error";
@@ -159,11 +171,13 @@ class Instance {
   applyValues(values) {
     if (!this.controls) {
       Object.assign(this.state, values); // not built yet: the first draw uses them
+      for (const name of Object.keys(values)) this.pending.delete(name);
       return;
     }
     for (const [name, v] of Object.entries(values)) {
       this.state[name] = v;
       if (PARAM[name]) this.messages.field(name, null);
+      else this.messages.alert(`attr-${name}`, null);
     }
     this.controls.sync();
     this.requestRender();
@@ -199,9 +213,12 @@ class Instance {
 
   /** A problem from outside the controls (an attribute): beside its field, or in the alert area. */
   showProblem(p) {
-    if (!this.controls) return;
+    if (!this.controls) {
+      this.pending.set(p.param, p); // shown once the DOM is built
+      return;
+    }
     if (PARAM[p.param]) this.messages.field(p.param, problemText(p, this.text));
-    else this.messages.alert(`attr-${p.param}`, { title: problemText(p, this.text), dismissible: true });
+    else this.messages.alert(`attr-${p.param}`, { title: this.text.num(problemText(p, this.text)), dismissible: true });
   }
 
   /** A typed error naming a parameter goes beside it; anything else to the alert area. */
@@ -276,8 +293,12 @@ class Instance {
  *                false if WebAssembly could not be loaded
  */
 export function mount(element, options = {}) {
-  if (!element || typeof element.appendChild !== "function") throw new TypeError("mount: element must be a DOM element");
-  if (element.classList.contains("pw")) throw new Error("mount: this element already holds a widget; destroy() it first");
+  if (!element || typeof element.appendChild !== "function") {
+    throw Object.assign(new TypeError("mount: element must be a DOM element"), { param: "element", reason: "wrong-type" });
+  }
+  if (element.classList.contains("pw")) {
+    throw Object.assign(new Error("mount: this element already holds a widget; destroy() it first"), { param: "element", reason: "in-use" });
+  }
   const text = english; // API errors are thrown at once, in English
   const values = validateParams(options, text, ["charts", "onChange", "locale"]);
   const charts = validateCharts(options.charts, text);
@@ -288,7 +309,7 @@ export function mount(element, options = {}) {
     locale: code,
     ready: inst.ready,
     set(params) {
-      if (inst.destroyed) throw new Error("set: the widget was destroyed");
+      if (inst.destroyed) throw Object.assign(new Error("set: the widget was destroyed"), { param: "widget", reason: "destroyed" });
       inst.applyValues(validateParams(params, text));
       return { ...inst.state };
     },

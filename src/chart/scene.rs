@@ -299,14 +299,11 @@ fn speed(models: &Models) -> SpeedSeries {
         .map(|s| (a.state(s.theta)[2], models.exact.speed(s.theta)))
         .filter(|p| p.0 <= window)
         .collect();
-    let v_at = |t: f64| {
-        let i = n
-            .samples
-            .partition_point(|s| s.t < t)
-            .min(n.samples.len().saturating_sub(1));
-        n.samples.get(i).map_or(f64::NAN, |s| s.v)
-    };
-    let events = [(n.apex.t, v_at(n.apex.t)), (n.impact.t, v_at(n.impact.t))];
+    // The speed at RK4's events, by the closed form (2) at their slope angles.
+    let events = [
+        (n.apex.t, models.exact.speed(0.0)),
+        (n.impact.t, models.exact.speed(n.impact.theta.to_radians())),
+    ];
     (line, dots, window, events)
 }
 

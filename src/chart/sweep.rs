@@ -107,6 +107,12 @@ pub fn draw<DB: DrawingBackend>(
             sweep.range_analytic.iter().copied(),
             style.line(num, 1.5),
         ))?;
+        // The analytic best angle on its own curve, and the exact one beside it.
+        chart.draw_series(std::iter::once(TriangleMarker::new(
+            (o.analytic.theta0, o.analytic.range),
+            style.px(5.0) as i32,
+            num.mix(0.6).filled(),
+        )))?;
         chart.draw_series(std::iter::once(TriangleMarker::new(
             (o.exact.theta0, o.exact.range),
             style.px(6.0) as i32,

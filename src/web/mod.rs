@@ -4,9 +4,10 @@
 //! JS API (wasm-bindgen `--target web`):
 //!
 //! ```text
-//! solve({v0, theta0, k, g?, at?}) -> object     // the schema of crate::solution
-//! new Widget({trajectory?, angle?, ...}, catalog?)  // canvases by chart name; the text catalog
-//! widget.set({v0, theta0, k, g?, vacuum?, compare?}) -> object  // validates, redraws
+//! solve({v0, theta0, k, g?, h0?, at?}) -> object     // the schema of crate::solution
+//! new Widget({trajectory?, angle?, approximation?, sweep?, speed?}, catalog?)  // canvases; words
+//! widget.set({v0, theta0, k, g?, h0?, vacuum?, compare?, twoterm?}) -> object  // validates, redraws
+//! widget.keep(); widget.clear_kept(); widget.kept_list()
 //! widget.set_pixel_ratio(dpr); widget.set_dark(bool); widget.set_text(catalog); widget.redraw()
 //! widget.probe(theta?); widget.probe_at(px, py); widget.points(n)
 //! widget.csv() -> string; widget.csv_name() -> string
@@ -233,6 +234,8 @@ pub struct Widget {
     fail_next_draw: bool,
 }
 
+/// The charts' words from the page's catalog (the page merges English under a
+/// translation, so a key a translation lacks is drawn in English).
 fn catalog(text: &JsValue) -> Text {
     if !text.is_object() {
         return Text::default();
@@ -307,7 +310,7 @@ impl Widget {
             Some((k, o)) if k == key => o,
             _ => Optimum::new(&l),
         };
-        self.optimum = Some((key, optimum));
+        let previous_optimum = self.optimum.replace((key, optimum));
         let solution =
             Solution::with_optimum(&models, &[], optimum).map_err(|e| js_error(&(&e).into()))?;
         let sweep = match self.sweep.take() {
@@ -326,6 +329,7 @@ impl Widget {
             // Keep the state atomic: the charts, csv() and probe() go on
             // describing the last launch that was drawn.
             (self.scene, self.models, self.overlays, self.sweep) = previous;
+            self.optimum = previous_optimum;
             if self.wants_sweep() && self.sweep.is_none() {
                 self.sweep = self.models.as_ref().map(|m| Sweep::widget(&m.launch));
             }

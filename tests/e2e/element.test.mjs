@@ -89,3 +89,23 @@ test("removing the element destroys its widget; adding it again rebuilds it", ()
   });
   assert.deepEqual(r, { emptied: 0, state: "ready", canvases: 2 });
 }));
+
+test("a bad attribute set while the widget is still loading alerts once it is built; a valid one clears it", () => withPage(env, {}, async ({ page }) => {
+  await page.goto(new URL(PAGE, env.baseUrl).href);
+  await ready(page);
+  const r = await page.evaluate(async () => {
+    const el = document.createElement("projectile-widget");
+    el.setAttribute("charts", "trajectory");
+    document.body.append(el);
+    el.setAttribute("theta0", "95"); // before the DOM is built
+    el.setAttribute("vacuum", "maybe");
+    await new Promise((ok) => setTimeout(ok, 1500));
+    const shown = { theta0: el.querySelector('[data-error="theta0"]').textContent, alert: el.querySelector("[data-alert]").textContent };
+    el.setAttribute("vacuum", "1");
+    await new Promise((ok) => setTimeout(ok, 300));
+    return { ...shown, alertAfter: el.querySelector("[data-alert]").hidden };
+  });
+  assert.match(r.theta0, /^theta0 must be between 0\.5 and 89\.5 deg, got 95\.$/);
+  assert.match(r.alert, /vacuum must be true or false/);
+  assert.equal(r.alertAfter, true, "the flag's alert goes once the attribute is valid");
+}));

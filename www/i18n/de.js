@@ -152,7 +152,7 @@ export default {
   "desc.angle": "x(θ), während der Bahnwinkel von {theta0}° über 0° (Scheitel, x = {xa} m) und {thetad}° (Aufprall, x = {l} m) gegen −90° fällt; dabei nähert sich x nach (11) dem Wert {x11} m und nach RK4 dem Wert {xrk4} m.",
   "desc.approximation": "f(θ) = sinθ/cos²θ + ln tan(θ/2 + 45°) mit f2 (α1 = {alpha1}; α2 = {alpha2}) von θ0 = {theta0}° bis hinab zu θ1 = {theta1}° und f3 (β0 = {beta0}; β1 = {beta1}; β2 = {beta2}) unterhalb von θ1.",
   "desc.sweep": "Asymptote x_as in Abhängigkeit vom Abwurfwinkel θ0 von 0° bis 90° für V0 = {v0} m/s, k = {k} s²/m², aus der exakten Quadratur und den Formeln (11), (12), (13). Bei θ0 = {theta0}°: (11) {x11} m, (12) {x12} m, (13) {x13} m, exakt {xexact} m.",
-  "desc.sweep.best": " Auch die Wurfweite L nach (10) ist eingezeichnet: Sie ist bei θ0 = {theta0}° am größten (exakt), L = {l} m.",
+  "desc.sweep.best": " Auch die Wurfweite L nach (10) ist eingezeichnet: Sie ist bei θ0 = {analytic}° nach (10) und bei {theta0}° nach dem exakten Modell am größten, L = {l} m.",
   "desc.speed": "Geschwindigkeit über der Zeit nach RK4 und nach dem analytischen Modell für V0 = {v0} m/s, mit dem Scheitel bei t = {ta} s und dem Aufprall bei t = {t} s; sie nähert sich der Endgeschwindigkeit {vterm} m/s.",
 
   "probe.label": "Ablesewinkel θ, Grad",

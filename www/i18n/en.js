@@ -153,7 +153,7 @@ export default {
   "desc.angle": "x(θ) as the slope falls from {theta0}° through 0° (apex, x = {xa} m) and {thetad}° (impact, x = {l} m) towards −90°, where x approaches {x11} m by (11) and {xrk4} m by RK4.",
   "desc.approximation": "f(θ) = sinθ/cos²θ + ln tan(θ/2 + 45°) with f2 (α1 = {alpha1}, α2 = {alpha2}) from θ0 = {theta0}° down to θ1 = {theta1}°, and f3 (β0 = {beta0}, β1 = {beta1}, β2 = {beta2}) below θ1.",
   "desc.sweep": "Asymptote x_as against launch angle θ0 from 0° to 90° for V0 = {v0} m/s, k = {k} s²/m², by the exact quadrature and formulas (11), (12), (13). At θ0 = {theta0}°: (11) {x11} m, (12) {x12} m, (13) {x13} m, exact {xexact} m.",
-  "desc.sweep.best": " The range L by (10) is drawn too: it is longest at θ0 = {theta0}° (exact), L = {l} m.",
+  "desc.sweep.best": " The range L by (10) is drawn too: it is longest at θ0 = {analytic}° by (10) and at {theta0}° by the exact model, L = {l} m.",
   "desc.speed": "Speed against time by RK4 and by the analytic model for V0 = {v0} m/s, with the apex at t = {ta} s and the impact at t = {t} s; it approaches the terminal speed {vterm} m/s.",
 
   "probe.label": "Probe angle θ, deg",

@@ -152,7 +152,7 @@ export default {
   "desc.angle": "x(θ) mientras el ángulo de inclinación baja de {theta0}°, pasando por 0° (vértice, x = {xa} m) y {thetad}° (impacto, x = {l} m), hacia −90°, donde x tiende a {x11} m según (11) y a {xrk4} m según RK4.",
   "desc.approximation": "f(θ) = sinθ/cos²θ + ln tan(θ/2 + 45°) con f2 (α1 = {alpha1}; α2 = {alpha2}) desde θ0 = {theta0}° hasta θ1 = {theta1}°, y f3 (β0 = {beta0}; β1 = {beta1}; β2 = {beta2}) por debajo de θ1.",
   "desc.sweep": "Asíntota x_as en función del ángulo de lanzamiento θ0, de 0° a 90°, para V0 = {v0} m/s y k = {k} s²/m², según la cuadratura exacta y las fórmulas (11), (12) y (13). Para θ0 = {theta0}°: (11) {x11} m; (12) {x12} m; (13) {x13} m; exacta {xexact} m.",
-  "desc.sweep.best": " También se dibuja el alcance L por (10): es máximo en θ0 = {theta0}° (exacto), L = {l} m.",
+  "desc.sweep.best": " También se dibuja el alcance L por (10): es máximo en θ0 = {analytic}° por (10) y en {theta0}° por el modelo exacto, L = {l} m.",
   "desc.speed": "Velocidad en función del tiempo por RK4 y por el modelo analítico para V0 = {v0} m/s, con el vértice en t = {ta} s y el impacto en t = {t} s; se acerca a la velocidad límite de {vterm} m/s.",
 
   "probe.label": "Ángulo de consulta θ, grados",

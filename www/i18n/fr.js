@@ -153,7 +153,7 @@ export default {
   "desc.angle": "x(θ) quand l'inclinaison décroît de {theta0}° en passant par 0° (sommet, x = {xa} m) et {thetad}° (impact, x = {l} m) vers −90°, où x tend vers {x11} m d'après (11) et {xrk4} m d'après RK4.",
   "desc.approximation": "f(θ) = sinθ/cos²θ + ln tan(θ/2 + 45°) avec f2 (α1 = {alpha1}, α2 = {alpha2}) de θ0 = {theta0}° jusqu'à θ1 = {theta1}°, et f3 (β0 = {beta0}, β1 = {beta1}, β2 = {beta2}) sous θ1.",
   "desc.sweep": "Asymptote x_as en fonction de l'angle de tir θ0, de 0° à 90°, pour V0 = {v0} m/s, k = {k} s²/m², par la quadrature exacte et les formules (11), (12), (13). Pour θ0 = {theta0}° : (11) {x11} m, (12) {x12} m, (13) {x13} m, valeur exacte {xexact} m.",
-  "desc.sweep.best": " La portée L par (10) est aussi tracée : elle est maximale pour θ0 = {theta0}° (exact), L = {l} m.",
+  "desc.sweep.best": " La portée L par (10) est aussi tracée : elle est maximale pour θ0 = {analytic}° par (10) et pour {theta0}° par le modèle exact, L = {l} m.",
   "desc.speed": "Vitesse en fonction du temps par RK4 et par le modèle analytique pour V0 = {v0} m/s, avec le sommet à t = {ta} s et l’impact à t = {t} s ; elle tend vers la vitesse limite de {vterm} m/s.",
 
   "probe.label": "Angle de lecture θ, degrés",

@@ -70,9 +70,8 @@ export function defineElement(mount) {
         onChange: ({ params }) => this.reflect(params),
       });
       this.handle = handle;
-      handle.ready.then(() => {
-        if (this.handle === handle) for (const p of problems) handle[SHOW_PROBLEM](p);
-      });
+      // Shown beside their fields once the widget is built (it queues them until then).
+      for (const p of problems) handle[SHOW_PROBLEM](p);
     }
 
     stop() {

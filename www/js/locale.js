@@ -1,6 +1,8 @@
 // Choosing the language: the URL's ?locale= (as PhET spells it), then mount()'s
 // `locale` option, then the browser's languages, then English. Pure.
-import { LOCALE_CODES } from "./text.js";
+import { LOCALES } from "./locales.js";
+
+const LOCALE_CODES = LOCALES.map((l) => l.code);
 
 /** The catalog code for a language tag ("de", "de-AT", "DE" -> "de"), or null. */
 export function localeOf(tag) {

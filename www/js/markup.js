@@ -14,7 +14,8 @@ function paramMarkup(id, name, text) {
   const unit = text.html(`unit.${p.unit}`);
   const s = sliderRange(name);
   const hint = name === "k";
-  const describedBy = hint ? `${id("k-error")} ${id("k-vterm")}` : id(`${name}-error`);
+  const describedBy = `${id(`${name}-range`)} ${id(`${name}-error`)}${hint ? ` ${id("k-vterm")}` : ""}`;
+  const range = text.html("check.range", { min: text.num(fmtPlain(p.page.min)), max: text.num(fmtPlain(p.page.max)), unit: text.t(`unit.${p.unit}`) });
   const vterm = hint
     ? `<p class="hint" id="${id("k-vterm")}">${text.html("param.k.hint")} <output data-readout="vterm" for="${id("k-number")}">—</output> ${text.html("param.k.hint_unit")}</p>`
     : "";
@@ -29,6 +30,7 @@ function paramMarkup(id, name, text) {
       </div>
       <input type="range" name="${name}" min="${s.min}" max="${s.max}" step="${s.step}" aria-label="${text.html(`param.${name}.aria`)}">
       ${vterm}
+      <span id="${id(`${name}-range`)}" class="visually-hidden">${range}</span>
       <p id="${id(`${name}-error`)}" class="field-error" role="alert" data-error="${name}" hidden></p>
     </div>`;
 }

@@ -61,9 +61,13 @@ export function problemOf(error) {
   return p;
 }
 
-/** "(0, 90)" or "[0.000001, 89.999999]": every digit of the bounds (89.999999 is not 90). */
-function intervalText(p) {
-  return `${p.minOpen ? "(" : "["}${String(p.min)}, ${String(p.max)}${p.maxOpen ? ")" : "]"}`;
+/**
+ * "(0, 90)" or "[0.000001, 89.999999]": every digit of the bounds (89.999999 is not 90).
+ * Where numbers take a decimal comma the bounds are parted by "; ".
+ */
+function intervalText(p, text) {
+  const sep = text.decimal === "," ? "; " : ", ";
+  return `${p.minOpen ? "(" : "["}${String(p.min)}${sep}${String(p.max)}${p.maxOpen ? ")" : "]"}`;
 }
 
 /** The words of a problem, from the catalog `text`. */
@@ -86,15 +90,15 @@ export function problemText(p, text) {
     case "not-finite":
       return onPage || p.min === undefined
         ? text.t("check.not_finite", { ...base, range })
-        : text.t("check.domain", { ...base, interval: intervalText(p), unit: text.t(`unit.${spec.unit}.words`) });
+        : text.t("check.domain", { ...base, interval: intervalText(p, text), unit: text.t(`unit.${spec.unit}.words`) });
     case "out-of-range":
       if (onPage || p.min === undefined) return text.t("check.out_of_range", { ...base, range });
       if (p.max === Infinity) {
         return text.t(p.minOpen === false ? "check.domain_at_least" : "check.domain_above", { ...base, unit: text.t(`unit.${spec.unit}.words`) });
       }
-      return text.t("check.domain", { ...base, interval: intervalText(p), unit: text.t(`unit.${spec.unit}.words`) });
+      return text.t("check.domain", { ...base, interval: intervalText(p, text), unit: text.t(`unit.${spec.unit}.words`) });
     case "unsupported":
-      return text.t("check.unsupported", { ...base, interval: intervalText(p), unit: text.t(`unit.${spec.unit}.words`) });
+      return text.t("check.unsupported", { ...base, interval: intervalText(p, text), unit: text.t(`unit.${spec.unit}.words`) });
     default:
       return text.t("check.not_a_number", { ...base, range });
   }

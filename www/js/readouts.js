@@ -32,7 +32,8 @@ export function describeCharts(text, r, p, flags) {
       text.t("desc.trajectory.table"),
     angle: text.t("desc.angle", args),
     approximation: text.t("desc.approximation", args),
-    sweep: text.t("desc.sweep", args) + text.t("desc.sweep.best", { theta0: args.best, l: args.lbest }),
+    sweep: text.t("desc.sweep", args) +
+      text.t("desc.sweep.best", { analytic: v("optimum.analytic.theta0"), theta0: args.best, l: args.lbest }),
     speed: text.t("desc.speed", { ...args, t: v("impact.numeric.t") }),
   };
 }

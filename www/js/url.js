@@ -2,7 +2,9 @@
 // why), and the query string for a state. Pure: no DOM, no globals.
 import { fmtPlain } from "./format.js";
 import { localeOf } from "./locale.js";
-import { LOCALE_CODES } from "./text.js";
+import { LOCALES } from "./locales.js";
+
+const LOCALE_CODES = LOCALES.map((l) => l.code);
 import { CHARTS, DEFAULTS, FLAGS, PARAM, PARAM_NAMES, checkValue, parseFlag, parseNumber } from "./params.js";
 
 const MAX_SHOWN = 60; // characters of an ignored parameter's name shown in the alert

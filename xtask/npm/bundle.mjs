@@ -40,11 +40,15 @@ writeFileSync(join(dist, "standalone/projectile-widget.js"), standalone);
 const sha = (s) => `'sha256-${createHash("sha256").update(s, "utf8").digest("base64")}'`;
 const app = bundle("app.js").replace(/<\/script/gi, "<\\/script");
 const style = buildSync({ stdin: { contents: read("style.css").toString(), loader: "css" }, minify: true, write: false, charset: "utf8" }).outputFiles[0].text;
-const csp = `default-src 'none'; script-src ${sha(app)} 'wasm-unsafe-eval'; style-src ${sha(style)}; img-src data: blob:`;
-let html = read("index.html").toString()
-  .replace(/\s*<link rel="(?:modulepreload|preload|stylesheet)"[^>]*>/g, "")
-  .replace(/<meta http-equiv="Content-Security-Policy" content="[^"]*">/, `<meta http-equiv="Content-Security-Policy" content="${csp}">`)
-  .replace(/<script type="module" src="app.js"><\/script>/, () => `<style>${style}</style>\n  <script type="module">${app}</script>`);
-if (!html.includes(sha(app).slice(1, -1)) && !html.includes("<script type=\"module\">")) throw new Error("index.html changed: no app.js script to inline");
+const csp = `default-src 'none'; script-src ${sha(app)} 'wasm-unsafe-eval'; style-src ${sha(style)}; img-src data: blob:; base-uri 'none'; form-action 'none'`;
+/** `s` with `re` replaced; an index.html that no longer has it is an error, not a page without a CSP. */
+const must = (s, re, by, what) => {
+  if (!re.test(s)) throw new Error(`index.html changed: ${what} not found`);
+  return s.replace(re, by);
+};
+let html = read("index.html").toString().replace(/\s*<link rel="(?:modulepreload|preload|stylesheet)"[^>]*>/g, "");
+html = must(html, /<meta http-equiv="Content-Security-Policy" content="[^"]*">/, () => `<meta http-equiv="Content-Security-Policy" content="${csp}">`, "the CSP");
+html = must(html, /<script type="module" src="app.js"><\/script>/, () => `<style>${style}</style>\n  <script type="module">${app}</script>`, "the app.js script");
+if (/<link rel="stylesheet"|src="app.js"/.test(html)) throw new Error("the offline page still loads a file");
 writeFileSync(join(dist, "projectile-widget.html"), html);
 console.log(`standalone/projectile-widget.js ${Buffer.byteLength(standalone)} bytes; projectile-widget.html ${Buffer.byteLength(html)} bytes`);

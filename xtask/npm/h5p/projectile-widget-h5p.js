@@ -60,8 +60,8 @@
   ProjectileWidget.prototype.attach = function ($container) {
     var self = this;
     var container = $container && $container.jquery ? $container.get(0) : $container;
-    var attempt = ++self.attached; // H5P may attach again; only the latest one mounts
     self.detach();
+    var attempt = ++self.attached; // H5P may attach again; only the latest one mounts
     container.classList.add("h5p-projectile-widget");
     var el = document.createElement("div");
     container.replaceChildren(el);
@@ -92,6 +92,7 @@
 
   /** Release the widget (its DOM, listeners and wasm Widget) and the size observer. */
   ProjectileWidget.prototype.detach = function () {
+    this.attached++; // a module still loading for an earlier attach() will not mount
     if (this.observer) this.observer.disconnect();
     if (this.handle) this.handle.destroy();
     this.observer = null;
