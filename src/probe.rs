@@ -125,6 +125,27 @@ pub fn rows(models: &Models, n: usize) -> Vec<Row> {
     out
 }
 
+/// The RK4 state at time `t` (s), linearly interpolated between the two steps
+/// around it and clamped to [0, T]: the flight in motion. Returns
+/// `(x, y, vx, vy)`, m and m/s.
+pub fn at_time(models: &Models, t: f64) -> Option<(f64, f64, f64, f64)> {
+    let s = &models.numeric.samples;
+    let end = models.numeric.impact.t;
+    let t = t.clamp(0.0, if end.is_finite() { end } else { 0.0 });
+    let i = s
+        .partition_point(|p| p.t < t)
+        .clamp(1, s.len().checked_sub(1)?);
+    let (a, b) = (&s[i - 1], &s[i]);
+    let w = if b.t > a.t {
+        (t - a.t) / (b.t - a.t)
+    } else {
+        0.0
+    };
+    let lerp = |p: f64, q: f64| p + w * (q - p);
+    let (v, th) = (lerp(a.v, b.v), lerp(a.theta, b.theta));
+    Some((lerp(a.x, b.x), lerp(a.y, b.y), v * th.cos(), v * th.sin()))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -138,6 +159,25 @@ mod tests {
         assert!((apex.analytic.y - m.analytic.apex().y).abs() < 1e-9);
         let top = probe(&m, 80.0).unwrap();
         assert_eq!((top.x, top.y, top.t), (0.0, 0.0, 0.0));
+    }
+
+    #[test]
+    fn the_flight_in_time_starts_at_the_launch_and_ends_on_the_ground() {
+        let m = Models::new(&Launch::figure_4());
+        let (x, y, vx, vy) = at_time(&m, 0.0).unwrap();
+        let c = 45f64.to_radians().cos();
+        assert_eq!((x, y), (0.0, 0.0));
+        assert!((vx - 120.0 * c).abs() < 1e-9 && (vy - 120.0 * c).abs() < 1e-9);
+        let end = at_time(&m, 1e9).unwrap();
+        assert!(
+            (end.0 - m.numeric.impact.x).abs() < 0.05 && end.1.abs() < 0.05,
+            "{end:?}"
+        );
+        let apex = at_time(&m, m.numeric.apex.t).unwrap();
+        assert!(
+            apex.3.abs() < 0.05 && (apex.1 - m.numeric.apex.y).abs() < 1e-3,
+            "{apex:?}"
+        );
     }
 
     #[test]

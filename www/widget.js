@@ -15,13 +15,15 @@ import { SHOW_PROBLEM, defineElement } from "./js/element.js";
 import { Scope, errorText } from "./js/dom.js";
 import { Exporter } from "./js/export.js";
 import { KeptFlights } from "./js/kept.js";
+import { Flight } from "./js/flight.js";
 import { widgetMarkup } from "./js/markup.js";
 import { Messages } from "./js/messages.js";
 import {
-  CHARTS, DEFAULTS, FLAGS, PARAM, PARAM_NAMES, problemOf, problemText, validateCharts, validateParams,
+  CHARTS, DEFAULTS, FLAGS, PARAM, PARAM_NAMES, validateCharts, validateParams,
 } from "./js/params.js";
 import { Probe } from "./js/probe.js";
 import { liveSummary, updateDescriptions, updateReadouts, updateTable } from "./js/readouts.js";
+import { getPath } from "./js/format.js";
 import { Surface } from "./js/surface.js";
 import { chooseLocale } from "./js/locale.js";
 import { english, loadText } from "./js/text.js";
@@ -108,9 +110,11 @@ class Instance {
     this.exporter = new Exporter(scope, text, widget, () => this.lastGood, (title, why) =>
       this.messages.alert("calc", { title, text: why, dismissible: true }));
     this.kept = new KeptFlights(scope, text, widget);
+    this.flight = new Flight(scope, text, widget, () => getPath(this.result, "impact.numeric.t") || 0);
     this.controls.sync();
     this.controls.wire();
     this.kept.wire();
+    this.flight.wire(this.canvases.trajectory);
     this.probe.wire(this.canvases.trajectory);
     for (const p of this.pending.values()) this.showProblem(p);
     this.pending.clear();
@@ -191,6 +195,7 @@ class Instance {
   frame(resized) {
     if (!this.widget) return;
     if (resized) this.widget.set_pixel_ratio(this.surface.pixelRatio);
+    if (resized) this.flight.redraw();
     if (this.paramsDirty) {
       this.paramsDirty = false;
       this.compute();
@@ -217,22 +222,11 @@ class Instance {
       this.pending.set(p.param, p); // shown once the DOM is built
       return;
     }
-    if (PARAM[p.param]) this.messages.field(p.param, problemText(p, this.text));
-    else this.messages.alert(`attr-${p.param}`, { title: this.text.num(problemText(p, this.text)), dismissible: true });
+    this.messages.problem(p);
   }
 
-  /** A typed error naming a parameter goes beside it; anything else to the alert area. */
   reportCalcError(e) {
-    const problem = problemOf(e);
-    if (problem && PARAM[problem.param]) {
-      this.messages.field(problem.param, problemText(problem, this.text));
-      return;
-    }
-    this.messages.alert("calc", {
-      title: this.text.t("alert.calc.title"),
-      text: this.text.t("alert.calc.text", { error: errorText(e, this.text) }),
-      dismissible: true,
-    });
+    this.messages.calcError(e);
   }
 
   /** Push the current state to the widget; on failure restore the last good state. */
@@ -256,6 +250,7 @@ class Instance {
     updateDescriptions(scope, text, this.charts, r, r && r.params ? r.params : this.lastGood, this.lastGood);
     this.controls.syncPresets();
     this.probe.relaunch(params.theta0);
+    this.flight.relaunch();
     updateTable(scope, text, this.widget);
     this.messages.announce(() => this.result && liveSummary(text, this.result));
     this.root.dataset.state = "ready";

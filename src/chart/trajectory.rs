@@ -29,6 +29,16 @@ impl Frame {
             self.y.end - fy * (self.y.end - self.y.start),
         )
     }
+
+    /// Data to pixel coordinates (the inverse of [`Frame::to_data`]).
+    pub fn to_pixel(&self, x: f64, y: f64) -> (f64, f64) {
+        let fx = (x - self.x.start) / (self.x.end - self.x.start);
+        let fy = (self.y.end - y) / (self.y.end - self.y.start);
+        (
+            self.px.start as f64 + fx * (self.px.end - self.px.start) as f64,
+            self.py.start as f64 + fy * (self.py.end - self.py.start) as f64,
+        )
+    }
 }
 use super::{axes, clip_below, legend, Swatch, GREEN};
 use plotters::coord::Shift;

@@ -31,7 +31,7 @@ use crate::physics::optimum::Optimum;
 use crate::physics::params::unit_words;
 use crate::physics::sweep::Sweep;
 use crate::physics::{Launch, Models, Reason};
-use crate::probe::{probe, rows};
+use crate::probe::{at_time, probe, rows};
 use crate::schema::{Param, Values, FLAGS};
 use crate::solution::{Fault, Solution, MAX_AT};
 use js_sys::{Array, Object, Reflect};
@@ -459,6 +459,54 @@ impl Widget {
     pub fn kept_list(&self) -> Result<JsValue, JsValue> {
         let list: Vec<_> = self.kept.iter().map(|k| k.values).collect();
         to_js(&list)
+    }
+
+    /// The flight at time `t` (s, clamped to [0, T]) for the animation, on the
+    /// trajectory chart's pixels: `{t, x, y, vx, vy, v, ball: [px, py],
+    /// head: [px, py], hx: [px, py], hy: [px, py]}` where `head` ends the velocity
+    /// vector (drawn as the distance flown in `scale` s, 0.35 of the plot's width
+    /// at V0) and `hx`, `hy` its horizontal and vertical components; `undefined`
+    /// before the first drawing.
+    ///
+    /// # Errors
+    /// Never in practice (serialisation of plain numbers).
+    pub fn flight_at(&self, t: f64) -> Result<JsValue, JsValue> {
+        let (Some(m), Some(f)) = (self.models.as_ref(), self.frame.as_ref()) else {
+            return Ok(JsValue::UNDEFINED);
+        };
+        let Some((x, y, vx, vy)) = at_time(m, if t.is_finite() { t } else { 0.0 }) else {
+            return Ok(JsValue::UNDEFINED);
+        };
+        let scale = 0.35 * (f.x.end - f.x.start) / m.launch.v0();
+        let px = |a: f64, b: f64| {
+            let (p, q) = f.to_pixel(a, b);
+            [p, q]
+        };
+        #[derive(serde::Serialize)]
+        struct At {
+            t: f64,
+            x: f64,
+            y: f64,
+            vx: f64,
+            vy: f64,
+            v: f64,
+            ball: [f64; 2],
+            head: [f64; 2],
+            hx: [f64; 2],
+            hy: [f64; 2],
+        }
+        to_js(&At {
+            t: t.clamp(0.0, m.numeric.impact.t),
+            x,
+            y,
+            vx,
+            vy,
+            v: vx.hypot(vy),
+            ball: px(x, y),
+            head: px(x + vx * scale, y + vy * scale),
+            hx: px(x + vx * scale, y),
+            hy: px(x, y + vy * scale),
+        })
     }
 
     /// The RK4 state and the analytic x, y, t at slope angle `theta_deg`

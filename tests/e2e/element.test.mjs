@@ -13,7 +13,7 @@ test("attributes draw the launch; setAttribute redraws; two elements stay indepe
   await page.goto(new URL(PAGE, env.baseUrl).href);
   await ready(page);
   assert.equal(await x11(page, "a"), "225.5", "v0=55 theta0=30: (11) gives 225.5 m");
-  assert.deepEqual(await page.$$eval("#a canvas", (cs) => cs.map((c) => c.dataset.chart)), ["trajectory", "sweep"]);
+  assert.deepEqual(await page.$$eval("#a canvas[data-chart]", (cs) => cs.map((c) => c.dataset.chart)), ["trajectory", "sweep"]);
   assert.equal(await page.getAttribute("#b", "lang"), "de");
   assert.match(await page.textContent('#b [data-readout="impact.exact.x"]'), /,/, "German decimal comma");
   const bBefore = await x11(page, "b");
@@ -85,7 +85,7 @@ test("removing the element destroys its widget; adding it again rebuilds it", ()
     const emptied = a.childElementCount;
     document.body.append(a);
     await new Promise((ok) => setTimeout(ok, 1500));
-    return { emptied, state: a.dataset.state, canvases: a.querySelectorAll("canvas").length };
+    return { emptied, state: a.dataset.state, canvases: a.querySelectorAll("canvas[data-chart]").length };
   });
   assert.deepEqual(r, { emptied: 0, state: "ready", canvases: 2 });
 }));

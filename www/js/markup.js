@@ -59,6 +59,16 @@ function probeMarkup(id, text) {
         </div>`;
 }
 
+function flightMarkup(text) {
+  return `
+        <div class="flight button-row" role="group" aria-label="${text.html("flight.label")}">
+          <button type="button" class="small" data-action="play" aria-pressed="false">${text.html("action.play")}</button>
+          <button type="button" class="small" data-action="slow" aria-pressed="false">${text.html("action.slow")}</button>
+          <button type="button" class="small" data-action="step">${text.html("action.step")}</button>
+          <span class="clock">${text.html("flight.clock")} <output data-readout="clock">0.00</output> s</span>
+        </div>`;
+}
+
 function keptMarkup(text) {
   return `
         <div class="kept" data-kept-panel>
@@ -77,9 +87,9 @@ function chartMarkup(id, name, text) {
           <h3 id="${id(`${name}-heading`)}">${text.html(`chart.${name}.title`)}</h3>
           <button type="button" class="small" data-action="export-png" data-target="${name}" aria-label="${text.html("action.export-png.aria", { chart: text.t(`chart.${name}.name`) })}">${text.html("action.export-png")}</button>
         </div>
-        <div class="canvas-frame"><canvas data-chart="${name}" role="img" aria-labelledby="${id(`${name}-heading`)}" aria-describedby="${id(`${name}-desc`)}" width="600" height="450"></canvas></div>
+        <div class="canvas-frame"><canvas data-chart="${name}" role="img" aria-labelledby="${id(`${name}-heading`)}" aria-describedby="${id(`${name}-desc`)}" width="600" height="450"></canvas>${name === "trajectory" ? '<canvas class="overlay" data-overlay="trajectory" aria-hidden="true" width="600" height="450"></canvas>' : ""}</div>
         <figcaption>${text.html(`chart.${name}.caption`)}</figcaption>
-        ${name === "trajectory" ? keptMarkup(text) + probeMarkup(id, text) : ""}
+        ${name === "trajectory" ? flightMarkup(text) + keptMarkup(text) + probeMarkup(id, text) : ""}
         <p id="${id(`${name}-desc`)}" class="chart-desc" data-desc="${name}">${text.html("chart.loading")}</p>
       </figure>`;
 }

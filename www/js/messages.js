@@ -1,5 +1,7 @@
 // What the widget says: the alert area (keyed messages, some dismissible), the error
 // beside each field, and the polite live region. Text only, through textContent.
+import { errorText } from "./dom.js";
+import { PARAM, problemOf, problemText } from "./params.js";
 
 export class Messages {
   constructor(scope, text) {
@@ -52,6 +54,26 @@ export class Messages {
       box.append(wrap);
     }
     box.hidden = this.shown.size === 0;
+  }
+
+  /** A problem {param, reason, …}: beside its field, or (a flag, an attribute) in the alert area. */
+  problem(p) {
+    if (PARAM[p.param]) this.field(p.param, problemText(p, this.text));
+    else this.alert(`attr-${p.param}`, { title: this.text.num(problemText(p, this.text)), dismissible: true });
+  }
+
+  /** A typed error naming a parameter goes beside it; anything else to the alert area. */
+  calcError(e) {
+    const problem = problemOf(e);
+    if (problem && PARAM[problem.param]) {
+      this.field(problem.param, problemText(problem, this.text));
+      return;
+    }
+    this.alert("calc", {
+      title: this.text.t("alert.calc.title"),
+      text: this.text.t("alert.calc.text", { error: errorText(e, this.text) }),
+      dismissible: true,
+    });
   }
 
   /** Announce `message()` in the live region once changes pause for half a second. */
