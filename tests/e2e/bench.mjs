@@ -64,7 +64,8 @@ try {
       document.body.append(c);
       canvases[s.name] = c;
     }
-    const w = new mod.Widget(canvases);
+    const en = (await import(new URL("i18n/en.js", location.href).href)).default;
+    const w = new mod.Widget(canvases, en);
     w.set_pixel_ratio(dpr);
     const base = { v0: 120, theta0: 45, k: 0.000625, g: 9.81 };
     w.set(base); // warm-up, and the sweep for (v0, k, g)
@@ -91,6 +92,21 @@ try {
     }
     return { sizes, dpr, theta, v0, solve };
   }, { STEPS });
+  // 4. An animation frame of the flight in motion, on the real page: one step of the
+  // clock (what each requestAnimationFrame does), timed until the overlay is rasterised.
+  const frames = await page.evaluate(async ({ STEPS }) => {
+    const step = document.querySelector('[data-action="step"]');
+    const overlay = document.querySelector('canvas[data-overlay="trajectory"]').getContext("2d");
+    const out = [];
+    for (let i = 0; i < STEPS; i++) {
+      const t0 = performance.now();
+      step.click();
+      overlay.getImageData(0, 0, 1, 1);
+      out.push(performance.now() - t0);
+    }
+    return out;
+  }, { STEPS });
+  result.frames = frames;
   await page.close();
 
   const rows = [
@@ -98,6 +114,7 @@ try {
     ["full update, theta0 steps (DPR 2)", median(result.theta), pct(result.theta, 0.9), STEPS, "≤ 8 ms"],
     ["full update, v0 steps (DPR 2)", median(result.v0), pct(result.v0, 0.9), STEPS, "≤ 8 ms"],
     ["solve()", median(result.solve), pct(result.solve, 0.9), STEPS, "—"],
+    ["animation frame of the flight (DPR 2, overlay)", median(result.frames), pct(result.frames, 0.9), STEPS, "≤ 2 ms"],
   ];
   console.log(`canvases (backing px, DPR ${result.dpr}): ` + result.sizes.map((s) => `${s.name} ${s.w}x${s.h}`).join(", "));
   console.log("");
