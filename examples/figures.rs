@@ -68,6 +68,7 @@ mod native {
                 vacuum: false,
                 compare: true,
                 twoterm: false,
+                descent: false,
             },
         );
         svg(

@@ -332,7 +332,7 @@ pub const PLANETS: [Preset; 3] = [
 ];
 
 /// The page's on/off options (URL `1`/`0`, checkboxes, `set()` booleans).
-pub const FLAGS: [&str; 3] = ["vacuum", "compare", "twoterm"];
+pub const FLAGS: [&str; 4] = ["vacuum", "compare", "twoterm", "descent"];
 
 #[cfg(test)]
 mod tests {

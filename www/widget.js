@@ -16,6 +16,7 @@ import { Scope, errorText } from "./js/dom.js";
 import { Exporter } from "./js/export.js";
 import { KeptFlights } from "./js/kept.js";
 import { Flight } from "./js/flight.js";
+import { PRESENT_SCALE, Presentation } from "./js/present.js";
 import { widgetMarkup } from "./js/markup.js";
 import { Messages } from "./js/messages.js";
 import {
@@ -55,6 +56,7 @@ class Instance {
     this.widget = null;
     this.controls = null;
     this.paramsDirty = true;
+    this.scale = 1; // the charts' type scale: PRESENT_SCALE while presenting
     this.ready = new Promise((ok) => {
       this.readyResolve = ok;
     });
@@ -114,6 +116,11 @@ class Instance {
     this.controls.sync();
     this.controls.wire();
     this.kept.wire();
+    this.presentation = new Presentation(scope, text, () => {
+      this.surface.sizeDirty = true; // new sizes, and the charts' type scale
+      this.surface.schedule();
+    });
+    this.presentation.wire();
     this.flight.wire(this.canvases.trajectory);
     this.probe.wire(this.canvases.trajectory);
     for (const p of this.pending.values()) this.showProblem(p);
@@ -194,7 +201,12 @@ class Instance {
 
   frame(resized) {
     if (!this.widget) return;
-    if (resized) this.widget.set_pixel_ratio(this.surface.pixelRatio);
+    const scale = this.presentation && this.presentation.presenting ? PRESENT_SCALE : 1;
+    if (resized || scale !== this.scale) this.widget.set_pixel_ratio(this.surface.pixelRatio * scale);
+    if (scale !== this.scale) {
+      this.scale = scale;
+      resized = true;
+    }
     if (resized) this.flight.redraw();
     if (this.paramsDirty) {
       this.paramsDirty = false;

@@ -126,6 +126,8 @@ pub struct Scene {
     /// The two-term (6)-(8) trajectory at the RK4 samples' angles (empty
     /// unless asked for).
     pub two_term: Vec<(f64, f64)>,
+    /// Whether the trajectory chart shows the descent (far below the launch).
+    pub descent: bool,
     /// x_as by (11), RK4 and quadrature.
     pub asymptote: (f64, f64, f64),
     /// Apex and impact (RK4).
@@ -168,6 +170,8 @@ pub struct Overlays {
     pub compare: bool,
     /// The two-term approximation (6)-(8) continued below theta1.
     pub twoterm: bool,
+    /// The descent view: the trajectory chart reaches far below the launch.
+    pub descent: bool,
 }
 
 impl Overlays {
@@ -177,6 +181,7 @@ impl Overlays {
             vacuum: on("vacuum"),
             compare: on("compare"),
             twoterm: on("twoterm"),
+            descent: on("descent"),
         }
     }
 }
@@ -251,6 +256,7 @@ impl Scene {
             compare,
             vacuum,
             two_term,
+            descent: overlays.descent,
             asymptote: (a.asymptote_11(), n.asymptote, models.exact.asymptote()),
             apex: n.apex,
             impact_x: n.impact.x,
@@ -320,6 +326,7 @@ mod tests {
                 vacuum: true,
                 compare: true,
                 twoterm: true,
+                descent: false,
             },
         );
         assert_eq!(s.compare.len(), 3);

@@ -81,9 +81,14 @@ pub fn draw<DB: DrawingBackend>(
     let ground = scene.ground;
     let lowest = kept.iter().fold(ground, |m, k| m.min(k.ground));
     let cliff = ground < 0.0;
-    // The two-term overlay drifts only on the way down towards -90 deg: a window
-    // six apex heights deep shows it leave RK4 and cross the asymptote of (11).
-    let depth = if scene.two_term.is_empty() { 0.45 } else { 6.0 };
+    // The descent view, and the two-term overlay (which drifts only on the way
+    // down towards -90 deg): a window six apex heights deep shows the curve bend
+    // towards x_as (and (6)-(8) leave RK4 and cross it), as the paper's Figure 4 does.
+    let depth = if scene.descent || !scene.two_term.is_empty() {
+        6.0
+    } else {
+        0.45
+    };
     let y_min = (-depth * y_max.max(0.25 * x_max)).min(lowest - 0.08 * (y_max - lowest));
     // From a height, a strip left of x = 0 shows the cliff's face.
     let x_min = if cliff { -0.04 * x_max } else { 0.0 };

@@ -53,3 +53,18 @@ test("step advances 0.1 s from the keyboard; the flight ends at the impact; a ne
   await page.waitForFunction(() => document.querySelector('[data-readout="clock"]').textContent === "0.00");
   assert.equal(await overlayInk(page), 0);
 }));
+
+test("presentation mode: full screen with the trajectory, controls and key readouts, larger type; Escape leaves", () => withPage(env, { context: { viewport: { width: 1920, height: 1080 } }, path: "" }, async ({ page }) => {
+  const before = await page.$eval('canvas[data-chart="trajectory"]', (c) => c.getBoundingClientRect().width);
+  assert.ok(before >= 1920 / 2 - 40, `the trajectory is the main picture on a wide screen: ${before} px`);
+  await page.click('[data-action="fullscreen"]');
+  await page.waitForFunction(() => document.fullscreenElement === document.querySelector("[data-widget-root]") &&
+    document.querySelector('[data-action="fullscreen"]').getAttribute("aria-pressed") === "true");
+  assert.equal(await page.isVisible('[data-figure="sweep"]'), false, "the other charts make room");
+  assert.equal(await page.isVisible('[data-readout="asymptote.exact"]'), true, "the key readouts stay");
+  assert.equal(await page.isVisible('input[type=range][name=v0]'), true, "the controls stay");
+  await page.keyboard.press("Escape");
+  await page.waitForFunction(() => document.fullscreenElement === null &&
+    document.querySelector('[data-action="fullscreen"]').getAttribute("aria-pressed") === "false");
+  assert.equal(await page.isVisible('[data-figure="sweep"]'), true);
+}));

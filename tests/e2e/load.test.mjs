@@ -91,13 +91,20 @@ for (const width of [360, 1280]) {
       lefts: Array.from(document.querySelectorAll("canvas[data-chart]")).map((c) => Math.round(c.getBoundingClientRect().left)),
       ratios: Array.from(document.querySelectorAll("canvas[data-chart]")).map((c) => {
         const r = c.getBoundingClientRect();
-        return r.width / r.height;
+        return [c.dataset.chart, r.width / r.height, r.width];
       }),
     }));
     assert.ok(m.scrollWidth <= width, `scrollWidth ${m.scrollWidth} > ${width}`);
     const columns = new Set(m.lefts).size;
     assert.equal(columns, width < 800 ? 1 : 2, `canvas lefts ${m.lefts}`);
-    for (const r of m.ratios) assert.ok(r > 1.2 && r < 1.6, `aspect ratio ${r}`);
+    for (const [chart, r, w] of m.ratios) {
+      // On a wide screen the trajectory is the main picture: the charts' full width, 16:9.
+      if (chart === "trajectory" && width >= 1280) {
+        assert.ok(r > 1.7 && r < 1.8 && w >= width / 2, `trajectory ${w} px wide, ratio ${r}`);
+      } else {
+        assert.ok(r > 1.2 && r < 1.6, `${chart} aspect ratio ${r}`);
+      }
+    }
   }));
 }
 

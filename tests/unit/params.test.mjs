@@ -10,7 +10,7 @@ import { english as text } from "../../www/js/text.js";
 
 test("the parameters, their order and the default launch come from the schema", () => {
   assert.deepEqual(PARAM_NAMES, ["v0", "theta0", "k", "g", "h0"]);
-  assert.deepEqual(DEFAULTS, { v0: 120, theta0: 45, k: 0.000625, g: 9.81, h0: 0, vacuum: false, compare: false, twoterm: false });
+  assert.deepEqual(DEFAULTS, { v0: 120, theta0: 45, k: 0.000625, g: 9.81, h0: 0, vacuum: false, compare: false, twoterm: false, descent: false });
   for (const p of PARAMS) {
     assert.ok(p.page.min <= p.default && p.default <= p.page.max, p.name);
     assert.ok(p.supported.min <= p.page.min && p.page.max <= p.supported.max, p.name);
@@ -63,7 +63,7 @@ test("problemText words every problem, naming the parameter, its value and its r
   assert.equal(t({ param: "h0", reason: "out-of-range", value: -1, min: 0, max: Infinity, minOpen: false, maxOpen: true }),
     "h0 must be >= 0 m, got -1");
   assert.equal(t(checkValue("h0", 2000)), "h0 must be between 0 and 1000 m, got 2000.");
-  assert.match(t({ param: "speed", reason: "unknown" }), /^unknown parameter speed: expected one of v0, theta0, k, g, h0, vacuum, compare, twoterm$/);
+  assert.match(t({ param: "speed", reason: "unknown" }), /^unknown parameter speed: expected one of v0, theta0, k, g, h0, vacuum, compare, twoterm, descent$/);
   assert.equal(t({ param: "vacuum", reason: "wrong-type" }), "vacuum must be true or false");
 });
 

@@ -85,7 +85,10 @@ function chartMarkup(id, name, text) {
       <figure class="chart" data-figure="${name}" aria-labelledby="${id(`${name}-heading`)}">
         <div class="chart-head">
           <h3 id="${id(`${name}-heading`)}">${text.html(`chart.${name}.title`)}</h3>
-          <button type="button" class="small" data-action="export-png" data-target="${name}" aria-label="${text.html("action.export-png.aria", { chart: text.t(`chart.${name}.name`) })}">${text.html("action.export-png")}</button>
+          <span class="chart-actions">
+            ${name === "trajectory" ? `<button type="button" class="small" data-action="fullscreen" aria-pressed="false">${text.html("action.fullscreen")}</button>` : ""}
+            <button type="button" class="small" data-action="export-png" data-target="${name}" aria-label="${text.html("action.export-png.aria", { chart: text.t(`chart.${name}.name`) })}">${text.html("action.export-png")}</button>
+          </span>
         </div>
         <div class="canvas-frame"><canvas data-chart="${name}" role="img" aria-labelledby="${id(`${name}-heading`)}" aria-describedby="${id(`${name}-desc`)}" width="600" height="450"></canvas>${name === "trajectory" ? '<canvas class="overlay" data-overlay="trajectory" aria-hidden="true" width="600" height="450"></canvas>' : ""}</div>
         <figcaption>${text.html(`chart.${name}.caption`)}</figcaption>

@@ -29,6 +29,7 @@ export function describeCharts(text, r, p, flags) {
       (flags.vacuum ? text.t("desc.trajectory.vacuum") : "") +
       (flags.compare ? text.t("desc.trajectory.compare") : "") +
       (flags.twoterm ? text.t("desc.trajectory.twoterm") : "") +
+      (flags.descent ? text.t("desc.trajectory.descent") : "") +
       text.t("desc.trajectory.table"),
     angle: text.t("desc.angle", args),
     approximation: text.t("desc.approximation", args),

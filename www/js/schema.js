@@ -38,7 +38,7 @@ export const PARAMS = Object.freeze([
 ]);
 
 /** On/off options (URL 1/0, checkboxes, set() booleans). */
-export const FLAGS = Object.freeze(["vacuum", "compare", "twoterm"]);
+export const FLAGS = Object.freeze(["vacuum", "compare", "twoterm", "descent"]);
 
 /** Every chart, in page order (canvas[data-chart], ?charts=). */
 export const CHARTS = Object.freeze(["trajectory", "angle", "approximation", "sweep", "speed"]);
