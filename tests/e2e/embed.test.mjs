@@ -118,3 +118,14 @@ test("embed page in an iframe on another page fits a 320 px column", () => withP
   const m = await frame.evaluate(() => ({ sw: document.documentElement.scrollWidth, cw: document.documentElement.clientWidth }));
   assert.ok(m.sw <= m.cw, `iframe scrollWidth ${m.sw} > ${m.cw}`);
 }));
+
+test("the page in a sandboxed iframe (allow-scripts only, an opaque origin, as LMSs embed it) draws", () => withPage(env, {}, async ({ page }) => {
+  const dist = new URL("../../dist/", import.meta.url);
+  const { writeFileSync } = await import("node:fs");
+  writeFileSync(new URL("sandbox-test.html", dist), `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>sandbox</title><link rel="icon" href="data:,"></head>
+<body><iframe sandbox="allow-scripts" src="index.html?embed=1&amp;charts=trajectory" width="800" height="900" title="widget"></iframe></body></html>`);
+  await page.goto(new URL("sandbox-test.html", env.baseUrl).href);
+  const frame = page.frameLocator("iframe");
+  await frame.locator('html[data-app="ready"]').waitFor({ timeout: 20000 });
+  assert.equal(await frame.locator('[data-readout="asymptote.analytic"]').textContent(), "293.9");
+}));

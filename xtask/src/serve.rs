@@ -160,6 +160,9 @@ fn resolve(root: &Path, target: &str) -> std::result::Result<PathBuf, u16> {
     }
     if file.is_dir() {
         file.push("index.html");
+    } else if decoded.ends_with('/') {
+        // `/index.html/`: a file is not a folder (its relative assets would break).
+        return Err(404);
     }
     if !file.is_file() {
         return Err(404);
@@ -232,7 +235,8 @@ fn respond(
 ) -> io::Result<()> {
     let mut head = format!(
         "HTTP/1.1 {status} {}\r\nContent-Type: {content_type}\r\nContent-Length: {}\r\n\
-         Cache-Control: no-store\r\nConnection: close\r\n",
+         Cache-Control: no-store\r\nX-Content-Type-Options: nosniff\r\n\
+         Access-Control-Allow-Origin: *\r\nConnection: close\r\n",
         reason(status),
         body.len()
     );
@@ -315,6 +319,7 @@ mod tests {
             Ok(root.join("pkg/app.wasm"))
         );
         assert_eq!(resolve(&root, "/nope.js"), Err(404));
+        assert_eq!(resolve(&root, "/index.html/"), Err(404));
         assert_eq!(resolve(&root, "/../etc/passwd"), Err(403));
         assert_eq!(resolve(&root, "/pkg/%2e%2e/%2e%2e/etc/passwd"), Err(403));
         assert_eq!(resolve(&root, "/a%5c..%5cb"), Err(400));
@@ -333,6 +338,10 @@ mod tests {
         );
         assert!(ok.starts_with("HTTP/1.1 200 OK\r\n"), "{ok}");
         assert!(ok.contains("Content-Type: application/wasm\r\n"));
+        // Sandboxed iframes (opaque origin) load the modules and the wasm as
+        // cross-origin requests; and no MIME sniffing.
+        assert!(ok.contains("Access-Control-Allow-Origin: *\r\n"));
+        assert!(ok.contains("X-Content-Type-Options: nosniff\r\n"));
         assert!(ok.contains("Content-Length: 8\r\n"));
         assert!(ok.contains("Connection: close\r\n"));
 
