@@ -4,7 +4,7 @@
 // element fires the page's "projectile-change" event. Light DOM, so the host page's CSS
 // and CSP apply. A bad attribute shows the same inline alert as a bad typed value, and
 // throws nothing.
-import { CHARTS, FLAGS, PARAM, PARAM_NAMES, checkValue, parseFlag, parseNumber } from "./params.js";
+import { FLAGS, PARAM, PARAM_NAMES, checkValue, parseCharts, parseFlag, parseNumber } from "./params.js";
 
 export const TAG = "projectile-widget";
 /** The handle's hook that shows a problem {param, reason, …} in the widget (widget.js). */
@@ -25,9 +25,7 @@ export function readAttribute(name, raw) {
 
 /** The charts of a `charts` attribute ("trajectory, sweep"), or undefined for all/invalid. */
 function chartsOf(raw) {
-  if (raw === null) return undefined;
-  const list = raw.split(",").map((s) => s.trim()).filter(Boolean);
-  return list.length && list.every((c) => CHARTS.includes(c)) ? list : undefined;
+  return raw === null ? undefined : parseCharts(raw) || undefined;
 }
 
 /** Define <projectile-widget> once, over `mount`. */

@@ -151,6 +151,12 @@ export function validateParams(params, text, options = []) {
   return values;
 }
 
+/** The charts of a comma list ("sweep, trajectory"), in canonical order, or null if a name is unknown. */
+export function parseCharts(raw) {
+  const list = String(raw).split(",").map((s) => s.trim()).filter(Boolean);
+  return list.length && list.every((c) => CHARTS.includes(c)) ? CHARTS.filter((c) => list.includes(c)) : null;
+}
+
 /** The charts to show, in canonical order without duplicates; throws for an unknown name. */
 export function validateCharts(charts, text) {
   if (charts === undefined) return [...CHARTS];

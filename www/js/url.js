@@ -5,7 +5,7 @@ import { localeOf } from "./locale.js";
 import { LOCALES } from "./locales.js";
 
 const LOCALE_CODES = LOCALES.map((l) => l.code);
-import { CHARTS, DEFAULTS, FLAGS, PARAM, PARAM_NAMES, checkValue, parseFlag, parseNumber } from "./params.js";
+import { CHARTS, DEFAULTS, FLAGS, PARAM, PARAM_NAMES, checkValue, parseCharts, parseFlag, parseNumber } from "./params.js";
 
 const MAX_SHOWN = 60; // characters of an ignored parameter's name shown in the alert
 
@@ -59,9 +59,8 @@ export function readUrl(search, text) {
       out.locale = localeOf(raw);
       if (!out.locale) out.ignored.push(text.t("url.locale", { locales: LOCALE_CODES.join(", ") }));
     } else if (name === "charts") {
-      const list = raw.split(",").map((s) => s.trim()).filter(Boolean);
-      if (list.length && list.every((c) => CHARTS.includes(c))) out.charts = CHARTS.filter((c) => list.includes(c));
-      else out.ignored.push(text.t("url.charts", { charts: CHARTS.join(", ") }));
+      out.charts = parseCharts(raw);
+      if (!out.charts) out.ignored.push(text.t("url.charts", { charts: CHARTS.join(", ") }));
     } else {
       out.ignored.push(text.t("url.unknown", { name: shortName(name) }));
     }

@@ -27,6 +27,7 @@ const root = fileURLToPath(new URL("../../", import.meta.url));
 const source = (rel) => import(pathToFileURL(join(root, rel)).href);
 const { PARAMS, FLAGS, CHARTS } = await source("www/js/schema.js");
 const { LOCALES } = await source("www/js/locales.js");
+const { plainText } = await source("www/js/text.js");
 const catalogs = Object.fromEntries(await Promise.all(LOCALES.map(async ({ code }) => [code, (await source(`www/i18n/${code}.js`)).default])));
 
 const MACHINE = "H5P.ProjectileWidget";
@@ -40,11 +41,11 @@ const TITLE = "Projectile motion with quadratic drag";
 
 // ---- the editor's fields -------------------------------------------------------------
 
-/** A catalog's word in plain text: the catalogs' *italic* and _{sub} notation removed. */
+/** A catalog's word in plain text: the catalogs' math notation removed (text.js plainText). */
 const wordsOf = (code) => (key) => {
   const s = catalogs[code][key] ?? catalogs.en[key];
   if (typeof s !== "string") throw new Error(`catalog ${code}: no ${key}`);
-  return s.replace(/\*/g, "").replace(/_\{([^}]*)\}/g, "$1");
+  return plainText(s);
 };
 const sentence = (s) => `${s[0].toUpperCase()}${s.slice(1)}.`;
 const places = (x) => (String(x).split(".")[1] || "").length;
