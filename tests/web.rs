@@ -277,6 +277,12 @@ fn probe_reports_and_marks_a_point() {
     assert!((-90.0..=45.0).contains(&th));
     assert!(w.probe(None).expect("clear").is_undefined());
     assert_eq!(pixels(&c), plain);
+    // set() can draw the probe in the same pass, and probe_reading() reads it back.
+    let p = launch(120.0, 45.0);
+    Reflect::set(&p, &"probe".into(), &0.0.into()).expect("set probe");
+    w.set(p).expect("draws with the probe");
+    assert_ne!(pixels(&c), plain, "the marker is drawn by set()");
+    assert!((num(&w.probe_reading().expect("reading"), "y") - 109.186).abs() < 0.01);
 }
 
 #[wasm_bindgen_test]

@@ -6,7 +6,8 @@
 //! ```text
 //! solve({v0, theta0, k, g?, h0?, at?}) -> object     // the schema of crate::solution
 //! new Widget({trajectory?, angle?, approximation?, sweep?, speed?}, catalog?)  // canvases; words
-//! widget.set({v0, theta0, k, g?, h0?, vacuum?, compare?, twoterm?}) -> object  // validates, redraws
+//! widget.set({v0, theta0, k, g?, h0?, vacuum?, compare?, twoterm?, descent?, probe?}) -> object
+//!                                                   // validates, redraws (probe: its angle, deg)
 //! widget.keep(); widget.clear_kept(); widget.kept_list()
 //! widget.set_pixel_ratio(dpr); widget.set_dark(bool); widget.set_text(catalog); widget.redraw()
 //! widget.probe(theta?); widget.probe_at(px, py); widget.points(n)
@@ -301,7 +302,10 @@ impl Widget {
     /// A JS `Error` naming the invalid parameter; the previous state stays,
     /// drawn. A failure while drawing restores and redraws the previous state.
     pub fn set(&mut self, params: JsValue) -> Result<JsValue, JsValue> {
-        only_known(&params, &names_with(&FLAGS))?;
+        let mut known = FLAGS.to_vec();
+        known.push("probe"); // the probe's angle (degrees): drawn with the launch, in one pass
+        only_known(&params, &names_with(&known))?;
+        let probe_theta = field(&params, "probe").as_f64().filter(|t| t.is_finite());
         let l = launch(&params)?;
         let overlays = Overlays::from_flags(|name| field(&params, name).is_truthy());
         let models = Models::new(&l);
@@ -325,11 +329,13 @@ impl Widget {
             std::mem::replace(&mut self.sweep, sweep),
         );
         self.overlays = overlays;
+        let previous_probe = std::mem::replace(&mut self.probe_theta, probe_theta);
         if let Err(e) = self.redraw() {
             // Keep the state atomic: the charts, csv() and probe() go on
             // describing the last launch that was drawn.
             (self.scene, self.models, self.overlays, self.sweep) = previous;
             self.optimum = previous_optimum;
+            self.probe_theta = previous_probe;
             if self.wants_sweep() && self.sweep.is_none() {
                 self.sweep = self.models.as_ref().map(|m| Sweep::widget(&m.launch));
             }
@@ -507,6 +513,21 @@ impl Widget {
             hx: px(x + vx * scale, y),
             hy: px(x, y + vy * scale),
         })
+    }
+
+    /// The probed point as [`Widget::probe`] returns it, for the angle the last
+    /// `set({probe})` drew, without drawing anything; `undefined` when none.
+    ///
+    /// # Errors
+    /// Never in practice (serialisation of plain numbers).
+    pub fn probe_reading(&self) -> Result<JsValue, JsValue> {
+        match (&self.models, self.probe_theta) {
+            (Some(m), Some(th)) => match probe(m, th) {
+                Some(p) => to_js(&p),
+                None => Ok(JsValue::UNDEFINED),
+            },
+            _ => Ok(JsValue::UNDEFINED),
+        }
     }
 
     /// The RK4 state and the analytic x, y, t at slope angle `theta_deg`

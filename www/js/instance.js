@@ -223,7 +223,7 @@ export class Instance {
     const params = stateOf(this.state);
     let r;
     try {
-      r = this.widget.set(params);
+      r = this.widget.set({ ...params, probe: this.probe.target(params.theta0) });
     } catch (e) {
       this.reportCalcError(e);
       Object.assign(this.state, this.lastGood);

@@ -54,12 +54,31 @@ export class Probe {
     this.show(p);
   }
 
-  /** After a new launch: the slider ends at theta0, and the probe stays within the flight. */
+  /** The angle to draw with a launch of `theta0` (the probe stays within the flight), or undefined. */
+  target(theta0) {
+    return this.theta === null ? undefined : Math.min(this.theta, theta0);
+  }
+
+  /**
+   * After a new launch, drawn with the probe at target(theta0) in the same pass: the
+   * slider ends at theta0 and the panel shows that point (no second drawing).
+   */
   relaunch(theta0) {
     const slider = this.scope.slider("probe");
     if (slider) slider.max = String(theta0);
-    if (this.theta !== null) this.set(Math.min(this.theta, theta0));
-    else this.show(undefined);
+    if (this.theta === null) {
+      this.show(undefined);
+      return;
+    }
+    this.theta = Math.min(this.theta, theta0);
+    let p;
+    try {
+      p = this.widget().probe_reading();
+    } catch {
+      p = undefined; // no reading to show: draw the probe the usual way
+    }
+    if (p) this.show(p);
+    else this.set(this.theta);
   }
 
   /** Redraw the marker after the charts were redrawn. */
