@@ -7,7 +7,7 @@ import { join } from "node:path";
 import { fileURLToPath } from "node:url";
 import en from "../../www/i18n/en.js";
 import { CHARTS, FLAGS, PARAMS, PLANETS, PROJECTILES } from "../../www/js/schema.js";
-import { escapeHtml, makeText, placeholders, plainText } from "../../www/js/text.js";
+import { escapeHtml, makeText, mathHtml, placeholders, plainText } from "../../www/js/text.js";
 
 const ROOT = fileURLToPath(new URL("../../", import.meta.url));
 const I18N = join(ROOT, "www/i18n");
@@ -109,4 +109,9 @@ test("index.html preloads every module of www/js (the module graph arrives in on
   const modules = readdirSync(join(ROOT, "www/js")).filter((f) => f.endsWith(".js")).map((f) => `js/${f}`);
   assert.deepEqual(modules.filter((m) => !preloaded.has(m)), []);
   for (const m of ["widget.js", "i18n/en.js", "pkg/projectile_widget.js"]) assert.ok(preloaded.has(m), m);
+});
+
+test("language-neutral math (the working panel's symbols) renders with the same notation, escaped", () => {
+  assert.equal(mathHtml("*b*_{3} = √(−1 − 4*b*_{1}*b*_{2})"), "<i>b</i><sub>3</sub> = √(−1 − 4<i>b</i><sub>1</sub><i>b</i><sub>2</sub>)");
+  assert.equal(mathHtml("<x> & *y*"), "&lt;x&gt; &amp; <i>y</i>");
 });

@@ -1,5 +1,6 @@
 // The results panel: x_as by every method, the apex and impact by every model, the
 // data table and the "working" coefficients. Same rules as markup.js.
+import { mathHtml } from "./text.js";
 
 /** Rows of the data table. */
 export const TABLE_ROWS = 25;
@@ -19,11 +20,31 @@ const EVENTS = [
   ["results.thetad", "impact.{m}.theta", "results.thetad.sub"],
 ];
 const MODELS = ["analytic", "numeric", "exact"];
-/** The working panel: coefficient and the paper's formula it comes from. */
+/**
+ * The working panel: coefficient, its symbol or definition, and the paper's formula it
+ * comes from. The symbols are math, the same in every language, so they live here and not
+ * in the catalogs (rendered with the catalogs' notation, text.js mathHtml).
+ */
 const WORKING = [
-  ["alpha1", "(5)"], ["alpha2", "(5)"], ["theta1", "(§4)"], ["beta0", "(9)"], ["beta1", "(9)"], ["beta2", "(9)"],
-  ["b1", "(6)"], ["b2", "(6)"], ["b3", "(6)"], ["b4", "(6)"], ["d0", "(§4)"], ["d1", "(§4)"], ["d2", "(§4)"],
-  ["A1", "(6)"], ["A2", "(6)"], ["A3", "(§4)"], ["B1", "(7)"], ["B2", "(7)"], ["B3", "(7)"],
+  ["alpha1", "*α*_{1}", "(5)"],
+  ["alpha2", "*α*_{2}", "(5)"],
+  ["theta1", "*θ*_{1} = −*θ*_{0}/2 − 45°", "(§4)"],
+  ["beta0", "*β*_{0}", "(9)"],
+  ["beta1", "*β*_{1}", "(9)"],
+  ["beta2", "*β*_{2}", "(9)"],
+  ["b1", "*b*_{1}", "(6)"],
+  ["b2", "*b*_{2} = *α*_{2}/*α*_{1}", "(6)"],
+  ["b3", "*b*_{3} = √(−1 − 4*b*_{1}*b*_{2})", "(6)"],
+  ["b4", "*b*_{4} = √(−1 + 4*b*_{1}*b*_{2})", "(6)"],
+  ["d0", "*d*_{0}", "(§4)"],
+  ["d1", "*d*_{1} = *β*_{2}/*β*_{1}", "(§4)"],
+  ["d2", "*d*_{2} = √(4*d*_{0}*d*_{1} − 1)", "(§4)"],
+  ["A1", "*A*_{1} = 2/(*gkα*_{1}*b*_{3})", "(6)"],
+  ["A2", "*A*_{2} = 2/(*gkα*_{1}*b*_{4})", "(6)"],
+  ["A3", "*A*_{3} = 2/(*gkβ*_{1}*d*_{2})", "(§4)"],
+  ["B1", "*B*_{1} = 1/(*kgα*_{2}*b*_{3})", "(7)"],
+  ["B2", "*B*_{2} = 1/(2*kgα*_{2})", "(7)"],
+  ["B3", "*B*_{3} = 1/(*kgα*_{2}*b*_{4})", "(7)"],
 ];
 
 const cells = (path) => MODELS.map((m) => `<td class="num" data-readout="${path.replace("{m}", m)}">—</td>`).join("");
@@ -83,7 +104,7 @@ function working(text) {
           <summary>${text.html("working.summary")}</summary>
           <p class="hint">${text.html("working.hint")}</p>
           <dl class="working-list">
-            ${WORKING.map(([k, ref]) => `<div><dt>${text.html(`working.${k}`)} <span class="ref">${ref}</span></dt><dd data-readout="working.${k}">—</dd></div>`).join("")}
+            ${WORKING.map(([k, symbol, ref]) => `<div><dt>${mathHtml(symbol)} <span class="ref">${ref}</span></dt><dd data-readout="working.${k}">—</dd></div>`).join("")}
           </dl>
           <p class="formula">${text.html("working.formula")}</p>
         </details>`;

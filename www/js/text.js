@@ -28,6 +28,11 @@ function notation(s) {
     .replace(/\^\{([^}]*)\}/g, "<sup>$1</sup>");
 }
 
+/** Language-neutral math in the catalogs' notation, as safe markup ("*b*_{3}" -> <i>b</i><sub>3</sub>). */
+export function mathHtml(s) {
+  return notation(escapeHtml(s));
+}
+
 /** The math notation dropped: "*V*_{0}" -> "V0". */
 export function plainText(s) {
   return String(s).replace(/`([^`]+)`/g, "$1").replace(/\*([^*]+)\*/g, "$1").replace(/[_^]\{([^}]*)\}/g, "$1");
