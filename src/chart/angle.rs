@@ -1,7 +1,7 @@
 //! x(theta) over (-90 deg, theta0]: RK4 line against the analytic (10) dots,
 //! with the asymptote (the paper's Figure 4, left).
 
-use super::{axes, legend, padded, DrawResult, Input, Swatch};
+use super::{axes, legend, level_line, model_pair, padded, DrawResult, Input, Swatch};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -34,22 +34,13 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, input: &Input) ->
         (xr.clone(), yr.clone()),
         (text.get("chart.axis.theta"), text.get("chart.axis.x")),
     )?;
-    chart.draw_series(DashedLineSeries::new(
-        [(xr.start, x_rk4), (xr.end, x_rk4)],
-        style.px(8.0),
-        style.px(4.0),
-        style.line(fg, 1.5),
-    ))?;
-    chart.draw_series(LineSeries::new(
-        scene.angle_numeric.iter().copied(),
-        style.line(num, 2.5),
-    ))?;
-    let dot = style.px(if narrow { 2.0 } else { 2.5 });
-    chart.draw_series(
-        scene
-            .angle_analytic
-            .iter()
-            .map(|&p| Circle::new(p, dot, ana.filled())),
+    level_line(&mut chart, style, &xr, x_rk4)?;
+    model_pair(
+        &mut chart,
+        style,
+        narrow,
+        &scene.angle_numeric,
+        &scene.angle_analytic,
     )?;
     root.present()
 }

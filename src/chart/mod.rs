@@ -303,6 +303,40 @@ pub fn axes<'a, DB: DrawingBackend + 'a>(
 /// A chart with f64 axes.
 pub type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
+/// A dashed horizontal line at `y` across `x` (an asymptote: x_as, V_term).
+pub fn level_line<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    style: &Style,
+    x: &Range<f64>,
+    y: f64,
+) -> DrawResult<DB> {
+    chart.draw_series(DashedLineSeries::new(
+        [(x.start, y), (x.end, y)],
+        style.px(8.0),
+        style.px(4.0),
+        style.line(style.foreground(), 1.5),
+    ))?;
+    Ok(())
+}
+
+/// RK4 as a line and the analytic model as dots, the way every chart shows them.
+pub fn model_pair<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    style: &Style,
+    narrow: bool,
+    numeric: &[(f64, f64)],
+    analytic: &[(f64, f64)],
+) -> DrawResult<DB> {
+    chart.draw_series(LineSeries::new(
+        numeric.iter().copied(),
+        style.line(style.numeric(), 2.5),
+    ))?;
+    let dot = style.px(if narrow { 2.0 } else { 2.5 });
+    let ana = style.analytic();
+    chart.draw_series(analytic.iter().map(|&p| Circle::new(p, dot, ana.filled())))?;
+    Ok(())
+}
+
 /// A tick label: no trailing zeros, at most 4 significant digits.
 pub fn short(v: f64) -> String {
     if v == 0.0 {

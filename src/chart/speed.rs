@@ -3,7 +3,7 @@
 //! and the apex and the impact marked: the picture of "approaching terminal
 //! velocity".
 
-use super::{axes, legend, padded, DrawResult, Input, Swatch};
+use super::{axes, legend, level_line, model_pair, padded, DrawResult, Input, Swatch};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -45,22 +45,13 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, input: &Input) ->
         (xr.clone(), padded(lo.min(0.0), hi, 0.06)),
         (text.get("chart.axis.t"), text.get("chart.axis.v")),
     )?;
-    chart.draw_series(DashedLineSeries::new(
-        [(xr.start, v_term), (xr.end, v_term)],
-        style.px(8.0),
-        style.px(4.0),
-        style.line(fg, 1.5),
-    ))?;
-    chart.draw_series(LineSeries::new(
-        scene.speed_numeric.iter().copied(),
-        style.line(num, 2.5),
-    ))?;
-    let dot = style.px(if narrow { 2.0 } else { 2.5 });
-    chart.draw_series(
-        scene
-            .speed_analytic
-            .iter()
-            .map(|&p| Circle::new(p, dot, ana.filled())),
+    level_line(&mut chart, style, &xr, v_term)?;
+    model_pair(
+        &mut chart,
+        style,
+        narrow,
+        &scene.speed_numeric,
+        &scene.speed_analytic,
     )?;
     let marker = style.px(6.0) as i32;
     chart.draw_series(std::iter::once(TriangleMarker::new(
