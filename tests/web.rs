@@ -146,6 +146,17 @@ fn widget(canvases: JsValue) -> Widget {
     Widget::new(canvases, english()).expect("a widget")
 }
 
+/// A widget with a 480x360 canvas for every chart, and those canvases in CHARTS order.
+fn widget_with_every_chart() -> (Widget, Vec<HtmlCanvasElement>) {
+    let canvases: Vec<HtmlCanvasElement> = CHARTS.iter().map(|_| canvas(480, 360)).collect();
+    let spec = obj(&CHARTS
+        .iter()
+        .zip(&canvases)
+        .map(|(n, c)| (*n, JsValue::from(c.clone())))
+        .collect::<Vec<_>>());
+    (widget(spec), canvases)
+}
+
 #[wasm_bindgen_test]
 fn invalid_input_throws_an_error_naming_the_parameter() {
     let cases = [
@@ -228,13 +239,7 @@ fn errors_carry_param_reason_value_and_range() {
 
 #[wasm_bindgen_test]
 fn every_chart_draws_and_changes_with_a_parameter() {
-    let canvases: Vec<HtmlCanvasElement> = CHARTS.iter().map(|_| canvas(480, 360)).collect();
-    let spec = obj(&CHARTS
-        .iter()
-        .zip(&canvases)
-        .map(|(n, c)| (*n, JsValue::from(c.clone())))
-        .collect::<Vec<_>>());
-    let mut w = widget(spec);
+    let (mut w, canvases) = widget_with_every_chart();
     w.set(launch(120.0, 45.0)).expect("draws");
     let before: Vec<Vec<u8>> = canvases.iter().map(pixels).collect();
     for (name, p) in CHARTS.iter().zip(&before) {
@@ -304,13 +309,7 @@ fn pixel_ratio_scales_the_drawing() {
 #[cfg(feature = "test-hooks")]
 #[wasm_bindgen_test]
 fn a_failed_draw_rolls_back_to_the_last_drawing() {
-    let canvases: Vec<HtmlCanvasElement> = CHARTS.iter().map(|_| canvas(480, 360)).collect();
-    let spec = obj(&CHARTS
-        .iter()
-        .zip(&canvases)
-        .map(|(n, c)| (*n, JsValue::from(c.clone())))
-        .collect::<Vec<_>>());
-    let mut w = widget(spec);
+    let (mut w, canvases) = widget_with_every_chart();
     w.set(launch(120.0, 45.0)).expect("draws");
     let probe_before = num(&w.probe(Some(0.0)).expect("probe"), "y");
     let before: Vec<Vec<u8>> = canvases.iter().map(pixels).collect();
