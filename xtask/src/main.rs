@@ -25,6 +25,11 @@ Commands:
   test [--quick]            fmt, clippy (native + wasm32), native tests, page unit
                             tests, browser tests and end-to-end tests; --quick
                             stops before the browser tests
+  fuzz [--seed N] [--actions N] [--every N] [--strict] [--verbose]
+                            Build and serve dist/, then drive the page with seeded
+                            random UI actions (tests/e2e/fuzz.mjs; default 500
+                            actions, a checkpoint every 25, a random seed that is
+                            printed); a soak is --actions 5000
   bench                     cargo bench, then tests/e2e/bench.mjs if present
   figures [--check]         cargo run --release --example figures -- docs/figures;
                             --check draws them elsewhere and fails if docs/figures differs
@@ -57,6 +62,7 @@ fn run(args: &[String]) -> Result<()> {
         }
         "serve" => serve::cli(rest),
         "test" => test::cli(rest),
+        "fuzz" => fuzz(rest),
         "bench" => {
             no_extra_args(rest)?;
             bench::bench()
@@ -80,6 +86,38 @@ fn run(args: &[String]) -> Result<()> {
             Err(format!("unknown command `{other}`").into())
         }
     }
+}
+
+/// `cargo xtask fuzz [--seed N] [--actions N] [--every N] [--strict] [--verbose]`.
+fn fuzz(rest: &[String]) -> Result<()> {
+    let mut seed = None;
+    let mut actions = 500;
+    let mut extra = Vec::new();
+    let mut args = rest.iter();
+    while let Some(arg) = args.next() {
+        let mut number = |name: &str| -> Result<u32> {
+            let value = args
+                .next()
+                .ok_or_else(|| format!("{name} needs a number"))?;
+            value.parse::<u32>().map_err(|_| {
+                format!("{name} must be a whole number from 0 to 4294967295, got `{value}`").into()
+            })
+        };
+        match arg.as_str() {
+            "--seed" => seed = Some(number("--seed")?),
+            "--actions" => actions = number("--actions")?,
+            "--every" => {
+                let every = number("--every")?;
+                if every == 0 {
+                    return Err("--every must be at least 1".into());
+                }
+                extra.extend(["--every".to_string(), every.to_string()]);
+            }
+            "--strict" | "--verbose" => extra.push(arg.clone()),
+            other => return Err(format!("unexpected argument `{other}`").into()),
+        }
+    }
+    test::fuzz(seed, actions, &extra)
 }
 
 fn no_extra_args(rest: &[String]) -> Result<()> {

@@ -50,7 +50,16 @@ const BROWSER_STEPS: &[Step] = &[
         name: "end-to-end tests (tests/e2e)",
         run: e2e_tests,
     },
+    Step {
+        name: "UI fuzz (tests/e2e/fuzz.mjs, fixed seed)",
+        run: ci_fuzz,
+    },
 ];
+
+/// The seed and length of the fuzz in `cargo xtask test`: reproducible, and well under two
+/// minutes on a 2-core machine. `cargo xtask fuzz --seed 14 --actions 400` replays it.
+const CI_FUZZ_SEED: u32 = 14;
+const CI_FUZZ_ACTIONS: u32 = 400;
 
 pub fn cli(args: &[String]) -> Result<()> {
     let mut quick = false;
@@ -188,6 +197,22 @@ fn e2e_tests() -> Result<()> {
     let mut cmd = Command::new("node");
     // One file at a time: each test file drives its own chromium.
     cmd.args(["--test", "--test-concurrency=1"]).args(&files);
+    run_node_against_dist(cmd)
+}
+
+fn ci_fuzz() -> Result<()> {
+    fuzz(Some(CI_FUZZ_SEED), CI_FUZZ_ACTIONS, &[])
+}
+
+/// `tests/e2e/fuzz.mjs` (the seeded UI fuzz) against a freshly built and served `dist/`;
+/// without a seed the script picks one and prints it. `extra` goes to the script as it is.
+pub fn fuzz(seed: Option<u32>, actions: u32, extra: &[String]) -> Result<()> {
+    let mut cmd = Command::new("node");
+    cmd.arg(e2e_dir().join("fuzz.mjs"));
+    if let Some(seed) = seed {
+        cmd.args(["--seed", &seed.to_string()]);
+    }
+    cmd.args(["--actions", &actions.to_string()]).args(extra);
     run_node_against_dist(cmd)
 }
 
