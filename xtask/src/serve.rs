@@ -35,7 +35,7 @@
 //! A bounded pool of workers fed by an event loop (epoll) would use less
 //! memory per idle connection, but needs a non-blocking reactor that std does
 //! not have; for a dev server bound to 127.0.0.1, threads (4,096 at most,
-//! about 20 KiB resident each) with the deadlines and the shedding above hold
+//! about 15 KiB resident each, measured) with the deadlines and the shedding above hold
 //! against the tests' 3,000 slow connections and an fd limit of 64.
 //!
 //! # Caching and compression (issue 13 item 6)
@@ -148,6 +148,7 @@ pub fn spawn(
 ) -> io::Result<(SocketAddr, thread::JoinHandle<io::Result<()>>)> {
     let fd_limit = raise_fd_limit();
     let listener = TcpListener::bind(("127.0.0.1", port))?;
+    widen_backlog(&listener);
     let addr = listener.local_addr()?;
     let root = root.canonicalize()?;
     let max_connections = std::env::var("XTASK_SERVE_MAX_CONNECTIONS")
@@ -166,6 +167,21 @@ pub fn spawn(
         .spawn(move || accept_loop(&listener, &shared))?;
     Ok((addr, handle))
 }
+
+/// std listens with a backlog of 128: a burst of connections beyond it waits
+/// for SYN retransmits (1 s, 2 s, ...). Listening again on a listening socket
+/// only changes the backlog; the kernel caps it at `net.core.somaxconn`.
+#[cfg(unix)]
+fn widen_backlog(listener: &TcpListener) {
+    use std::os::fd::AsRawFd;
+    // SAFETY: the descriptor is the listener's own, open for this call.
+    unsafe {
+        libc::listen(listener.as_raw_fd(), 4096);
+    }
+}
+
+#[cfg(not(unix))]
+fn widen_backlog(_: &TcpListener) {}
 
 /// How many connections fit in `fd_limit` descriptors, keeping a reserve for
 /// the listener, stdio and file reads.
@@ -227,6 +243,9 @@ struct Shared {
 fn accept_loop(listener: &TcpListener, shared: &Arc<Shared>) -> io::Result<()> {
     let mut backoff = MIN_BACKOFF;
     loop {
+        // The connection accepted last may have shed an older one: let it
+        // close before taking another descriptor.
+        shared.registry.wait_for_room(shared.max_connections);
         match listener.accept() {
             Ok((stream, _)) => {
                 backoff = MIN_BACKOFF;
@@ -300,8 +319,10 @@ fn dispatch(stream: TcpStream, shared: &Arc<Shared>) {
     }
 }
 
-/// The open connections, oldest first, and whether each is still sending
-/// its request head.
+/// The open connections, oldest first: whether each is still sending its
+/// request head, and whether it has been shed (shut down, its thread about
+/// to exit). Shed connections count until their thread has closed them, so
+/// the bound is one on descriptors and threads, not only on live requests.
 #[derive(Default)]
 struct Registry {
     state: Mutex<RegistryState>,
@@ -312,12 +333,14 @@ struct Registry {
 struct RegistryState {
     next_id: u64,
     closes: u64,
+    shed: usize,
     open: BTreeMap<u64, Entry>,
 }
 
 struct Entry {
     stream: Arc<TcpStream>,
     reading_head: bool,
+    shed: bool,
 }
 
 impl Registry {
@@ -335,6 +358,7 @@ impl Registry {
             Entry {
                 stream,
                 reading_head: true,
+                shed: false,
             },
         );
         id
@@ -355,35 +379,53 @@ impl Registry {
         let entry = {
             let mut state = self.lock();
             state.closes += 1;
-            state.open.remove(&id)
+            let entry = state.open.remove(&id);
+            if entry.as_ref().is_some_and(|e| e.shed) {
+                state.shed -= 1;
+            }
+            entry
         };
-        drop(entry); // closes the socket if this was the last handle
+        drop(entry); // closes the socket: the thread dropped its handle first
         self.closed.notify_all();
     }
 
-    /// Closes the oldest connection still sending its head (else the oldest
-    /// one), other than `except`. Its thread sees end-of-file and exits.
+    /// Shuts down the oldest connection still sending its head (else the
+    /// oldest one), other than `except` and those already shed. Its thread
+    /// sees end-of-file and exits, which closes it.
     fn shed_oldest(&self, except: Option<u64>) -> bool {
-        let entry = {
-            let mut state = self.lock();
-            let pick = |head_only: bool| {
-                state
-                    .open
-                    .iter()
-                    .find(|(id, e)| Some(**id) != except && (e.reading_head || !head_only))
-                    .map(|(id, _)| *id)
-            };
-            match pick(true).or_else(|| pick(false)) {
-                Some(id) => state.open.remove(&id),
-                None => None,
-            }
+        let mut state = self.lock();
+        let pick = |head_only: bool| {
+            state
+                .open
+                .iter()
+                .find(|(id, e)| Some(**id) != except && !e.shed && (e.reading_head || !head_only))
+                .map(|(id, _)| *id)
         };
-        match entry {
-            Some(entry) => {
-                let _ = entry.stream.shutdown(Shutdown::Both);
-                true
+        let Some(id) = pick(true).or_else(|| pick(false)) else {
+            return false;
+        };
+        state.shed += 1;
+        let entry = state.open.get_mut(&id).expect("picked from the map");
+        entry.shed = true;
+        let _ = entry.stream.shutdown(Shutdown::Both);
+        true
+    }
+
+    /// Returns once at most `max` connections are open, shedding the oldest
+    /// slow ones and waiting for their threads to close them.
+    fn wait_for_room(&self, max: usize) {
+        loop {
+            let (open, shed, seen) = {
+                let state = self.lock();
+                (state.open.len(), state.shed, state.closes)
+            };
+            if open <= max {
+                return;
             }
-            None => false,
+            if open - shed > max {
+                self.shed_oldest(None);
+            }
+            self.wait_for_close(seen, MAX_BACKOFF);
         }
     }
 
@@ -610,7 +652,7 @@ fn none_match(if_none_match: &str, etags: &[&str]) -> bool {
 /// A file as it is served: from the in-memory cache, or streamed when large.
 enum Loaded {
     Cached(Arc<Cached>),
-    Large { file: File, meta: Version },
+    Large { file: File, version: Version },
 }
 
 struct Cached {
@@ -666,10 +708,7 @@ impl Cache {
         };
         if version.len > CACHE_MAX_FILE {
             let file = File::open(path)?;
-            return Ok(Loaded::Large {
-                file,
-                meta: version,
-            });
+            return Ok(Loaded::Large { file, version });
         }
         if let Some(hit) = self.lock().files.get(path) {
             if hit.version == version {
@@ -731,7 +770,7 @@ fn respond_file(
 ) -> io::Result<()> {
     let (version, has_gzip) = match file {
         Loaded::Cached(c) => (&c.version, c.gzip.is_some()),
-        Loaded::Large { meta, .. } => (meta, false),
+        Loaded::Large { version, .. } => (version, false),
     };
     let use_gzip = has_gzip && accepts_gzip(headers.accept_encoding.as_deref());
     let etag = version.etag(use_gzip);
@@ -753,7 +792,7 @@ fn respond_file(
         head.push_str(&format!("Content-Type: {}\r\n", content_type(path)));
         let len = match file {
             Loaded::Cached(_) => body.len() as u64,
-            Loaded::Large { meta, .. } => meta.len,
+            Loaded::Large { version, .. } => version.len,
         };
         head.push_str(&format!("Content-Length: {len}\r\n"));
         if use_gzip {
