@@ -13,30 +13,41 @@
 //!   response has its own total deadline ([`RESPONSE_DEADLINE`]).
 //! - **Bounded, but the newcomer always gets in.** The server keeps at most
 //!   `max_connections` open (4,096, or fewer when the fd limit is lower:
-//!   the soft `RLIMIT_NOFILE` minus a reserve for reading files). When a new
-//!   connection would exceed that, the server does not refuse the newcomer
-//!   (all clients of a test, and a browser's own requests, share 127.0.0.1, so
-//!   a cap that refuses would starve the normal GET behind the slow ones): it
-//!   closes the *oldest connection that is still sending its head* instead.
-//!   A normal request sends its head at once, so it is never the oldest one
-//!   waiting; slow clients can only push each other out.
+//!   the soft `RLIMIT_NOFILE` minus a reserve for stdio and reading files).
+//!   When a new connection would exceed that, the server does not refuse the
+//!   newcomer (all clients of a test, and a browser's own requests, share
+//!   127.0.0.1, so a cap that refuses, per IP or in all, would starve the
+//!   normal GET behind the slow ones): it shuts down the *oldest connection
+//!   that is still sending its head* instead, and accepts nothing more until
+//!   that one's thread has closed it (microseconds), so descriptors and
+//!   threads stay within the bound. A normal request sends its head at once,
+//!   so it is never the oldest one waiting; slow clients only push each other
+//!   out.
 //! - **The OS refusing a descriptor or a thread ends nothing.** `accept()`
-//!   failing with `EMFILE`/`ENFILE`/`ENOBUFS`/`ENOMEM` sheds the oldest slow
-//!   connection in the same way and waits until a connection has closed (or
-//!   a backoff of 1–100 ms has passed) before accepting again, so there is no
-//!   spin while the limit holds. `thread::Builder::spawn` failing drops that
-//!   connection (the error is handled, never unwrapped), sheds the oldest slow
-//!   one and waits a few ms. Reading a file that fails with `EMFILE` sheds one
-//!   and retries, then answers `503`. Errors are logged at most once a second.
+//!   failing with `EMFILE`/`ENFILE`/`ENOBUFS`/`ENOMEM` (other fds in use, or
+//!   the system short) sheds the oldest slow connection in the same way and
+//!   waits until a connection has closed, or a backoff of 1–100 ms has passed,
+//!   before accepting again: no spin while the limit holds, and the pending
+//!   client waits in the backlog instead of being lost.
+//!   `thread::Builder::spawn` failing drops that connection (the error is
+//!   handled, never unwrapped), sheds the oldest slow one and waits a few ms.
+//!   Reading a file that fails with `EMFILE` sheds one and retries, then
+//!   answers `503`. Errors are logged at most once a second.
 //! - At start the server raises its own soft `RLIMIT_NOFILE` to the hard limit
-//!   (Debian's default soft limit is 1,024; the hard one is usually far higher),
-//!   as Go's runtime and nginx do.
+//!   (Debian's default soft limit is 1,024; the hard one is usually far
+//!   higher), as Go's runtime does, and widens the listen backlog from std's
+//!   128 to 4,096 so a burst of connections does not wait for SYN retransmits.
 //!
-//! A bounded pool of workers fed by an event loop (epoll) would use less
-//! memory per idle connection, but needs a non-blocking reactor that std does
-//! not have; for a dev server bound to 127.0.0.1, threads (4,096 at most,
-//! about 15 KiB resident each, measured) with the deadlines and the shedding above hold
-//! against the tests' 3,000 slow connections and an fd limit of 64.
+//! Why not the alternatives: a thread per connection with no bound runs until
+//! the OS refuses (the issue saw it at about 16,500 connections), and then
+//! lives on the refusal path, with no descriptor left to read a file; a fixed
+//! pool of workers that each read a head blocks on slow clients, so they can
+//! hold every worker; a pool fed by an event loop (epoll) would use less memory
+//! per idle connection but needs a non-blocking reactor that std does not have.
+//! For a dev server bound to 127.0.0.1, threads (4,096 at most, about 15 KiB
+//! resident each, measured) with the deadlines and the shedding above hold
+//! against 3,000 slow connections and against an fd limit of 64
+//! (`xtask/tests/serve.rs`).
 //!
 //! # Caching and compression (issue 13 item 6)
 //!
@@ -47,7 +58,10 @@
 //! mtime) and a `Last-Modified`; `Cache-Control: no-cache` lets the browser
 //! keep the files and revalidate them (`If-None-Match` or `If-Modified-Since`
 //! gives `304`), so an edit in `dist/` shows on the next reload and the
-//! back/forward cache works (there is no `no-store` on files any more).
+//! back/forward cache works (there is no `no-store` on files any more; error
+//! responses keep it). Two writes of the same length within one tick of the
+//! filesystem's clock (a few ms) look like one version; edits and rebuilds
+//! are not that close together.
 //!
 //! Every response also has `Access-Control-Allow-Origin: *` (sandboxed
 //! iframes load the modules as cross-origin requests) and
@@ -146,6 +160,16 @@ pub fn spawn(
     root: PathBuf,
     port: u16,
 ) -> io::Result<(SocketAddr, thread::JoinHandle<io::Result<()>>)> {
+    spawn_with(root, port, THREAD_STACK)
+}
+
+/// [`spawn`] with the connection threads' stack size (a test asks for an
+/// impossible one to see every thread refused).
+fn spawn_with(
+    root: PathBuf,
+    port: u16,
+    thread_stack: usize,
+) -> io::Result<(SocketAddr, thread::JoinHandle<io::Result<()>>)> {
     let fd_limit = raise_fd_limit();
     let listener = TcpListener::bind(("127.0.0.1", port))?;
     widen_backlog(&listener);
@@ -161,6 +185,7 @@ pub fn spawn(
         cache: Cache::default(),
         log: Log::default(),
         max_connections,
+        thread_stack,
     });
     let handle = thread::Builder::new()
         .name("serve-accept".into())
@@ -236,6 +261,7 @@ struct Shared {
     cache: Cache,
     log: Log,
     max_connections: usize,
+    thread_stack: usize,
 }
 
 /// Accepts forever. Never panics on an OS refusal and never retries without
@@ -303,7 +329,7 @@ fn dispatch(stream: TcpStream, shared: &Arc<Shared>) {
     };
     let spawned = thread::Builder::new()
         .name("serve-conn".into())
-        .stack_size(THREAD_STACK)
+        .stack_size(shared.thread_stack)
         .spawn(move || conn.serve());
     if let Err(err) = spawned {
         // The closure (and with it the connection) is dropped: closed and
@@ -1334,6 +1360,27 @@ mod tests {
             elapsed >= HEAD_DEADLINE - Duration::from_millis(100),
             "{elapsed:?}"
         );
+        fs::remove_dir_all(&root).unwrap();
+    }
+
+    /// When the OS refuses every thread (here: a 1 PiB stack), each
+    /// connection is dropped at once and the accept loop keeps going.
+    #[test]
+    fn refused_threads_drop_the_connection_and_keep_serving() {
+        let root = temp_site("nothread");
+        let (addr, handle) = spawn_with(root.clone(), 0, 1 << 50).unwrap();
+        for _ in 0..20 {
+            let mut s = TcpStream::connect(addr).unwrap();
+            s.set_read_timeout(Some(Duration::from_secs(5))).unwrap();
+            let _ = s.write_all(b"GET / HTTP/1.1\r\n\r\n");
+            let mut out = Vec::new();
+            // Closed without an answer (end of file, or a reset), not left hanging.
+            match s.read_to_end(&mut out) {
+                Ok(_) => assert!(out.is_empty()),
+                Err(e) => assert!(!is_timeout(&e), "left open: {e}"),
+            }
+        }
+        assert!(!handle.is_finished(), "the accept loop ended");
         fs::remove_dir_all(&root).unwrap();
     }
 }
