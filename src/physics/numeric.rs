@@ -15,10 +15,23 @@
 //!
 //! # Stopping and the tail
 //!
-//! On the trajectory `dx/dtheta = -V^2/g` exactly, and V -> V_term as theta -> -pi/2,
-//! so the x still to come from a state is `V^2 (theta + pi/2)/g` to second order.
-//! Integration stops once that tail is below 1e-10 of x, and the asymptote is
-//! x plus the tail.
+//! Integration stops once the path is vertical, theta <= [`VERTICAL`]
+//! (-pi/2 + 1e-6 rad), where the rest of the flight is the closed-form
+//! straight fall of [`vertical_fall`] (exact to O(e^2) = 1e-12 in the small
+//! angle e = theta + pi/2, and checked against the quadrature): its x to an
+//! infinite depth is the tail, and the asymptote is x plus the tail. (It also
+//! stops if the older estimate of the tail, `V^2 (theta + pi/2)/g` from
+//! `dx/dtheta = -V^2/g`, falls below 1e-10 of x first, which needs x far beyond
+//! 1/(g k).)
+//!
+//! Before issue 14 the only stop was that estimate below 1e-10 of x. Where x_as
+//! is small against 1/(g k) (a slow, steep launch: V0 = 1 m/s, theta0 = 89.5 deg,
+//! k = 1e-5 needs theta + pi/2 < 4e-15) it asks for an angle f64 cannot hold
+//! next to pi/2: the step `-g cos(theta) h / V` fell below half an ulp of
+//! theta, theta stopped at -pi/2 + 7e-15, and every launch like it ran into
+//! the 200,000-step cap (22 ms natively), its x_as off by up to 8x at the
+//! accepted extremes. The step rule was not the cause: from the launch to the
+//! vertical that corner now takes 786 steps (0.1 ms).
 //!
 //! # Events
 //!
@@ -28,7 +41,7 @@
 //! not the sample spacing.
 
 use super::params::Launch;
-use super::{Impact, Point};
+use super::{vertical_fall, Impact, Point, VERTICAL};
 use serde::Serialize;
 use std::f64::consts::FRAC_PI_2;
 
@@ -38,6 +51,9 @@ pub const STEP_FRACTION: f64 = 0.03;
 pub const TAIL_TOLERANCE: f64 = 1e-10;
 /// Before the impact, a step is at most this fraction of `V0 sin(theta0)/g`.
 pub const EVENT_FRACTION: f64 = 0.02;
+/// A safety net only: no launch of the supported range comes near it
+/// (`tests/accuracy.rs` bounds the step count on grids of the sliders' and
+/// the accepted ranges).
 const MAX_STEPS: usize = 200_000;
 
 /// One sample of the integration: t (s), x, y (m), V (m/s), theta (rad).
@@ -143,7 +159,8 @@ impl System {
 pub struct Numeric {
     /// Every step, from launch to the stop near theta = -pi/2.
     pub samples: Vec<Sample>,
-    /// x_as: the last x plus the tail `V^2 (theta + pi/2)/g`, m.
+    /// x_as: the last x plus the tail, the closed-form vertical fall to an
+    /// infinite depth (or `V^2 (theta + pi/2)/g` if that stopped it first), m.
     pub asymptote: f64,
     /// The apex, located in its step.
     pub apex: Point,
@@ -185,6 +202,9 @@ impl Numeric {
         let mut apex = None;
         let mut impact = None;
         let tail = |s: &State| s.v * s.v * (s.theta + FRAC_PI_2) / sys.g;
+        // The x of the straight fall from a vertical state to an infinite depth.
+        let vertical_tail =
+            |s: &State| vertical_fall(s.theta + FRAC_PI_2, s.v, sys.g, sys.k, f64::INFINITY).x;
         let ground = -launch.h0();
         // Until the impact, no step may exceed a fraction of the vacuum time
         // scale of the flight (the ascent, or the fall from h0), so a flat
@@ -219,7 +239,7 @@ impl Numeric {
             if keep_samples {
                 samples.push(sample(t, &s));
             }
-            if tail(&s) <= TAIL_TOLERANCE * s.x {
+            if s.theta <= VERTICAL || tail(&s) <= TAIL_TOLERANCE * s.x {
                 break;
             }
         }
@@ -251,7 +271,12 @@ impl Numeric {
         };
         Numeric {
             samples,
-            asymptote: s.x + tail(&s),
+            asymptote: s.x
+                + if s.theta <= VERTICAL {
+                    vertical_tail(&s)
+                } else {
+                    tail(&s)
+                },
             apex: apex.unwrap_or(nan_point),
             impact: impact.unwrap_or(Impact {
                 x: f64::NAN,
