@@ -6,7 +6,10 @@
 //! fails when the committed file differs from [`schema_module`].
 
 use crate::chart::ChartKind;
-use crate::schema::{Interval, Preset, FLAGS, PLANETS, PROJECTILES, SPECS, SPEED_RATIO_LIMIT};
+use crate::physics::ball::{Air, MACH_LIMIT, REYNOLDS_RANGE};
+use crate::schema::{
+    Interval, Param, BALL_SPECS, FLAGS, PLANETS, PROJECTILES, SPECS, SPEED_RATIO_LIMIT,
+};
 use crate::solution::MAX_AT;
 use std::fmt::Write;
 
@@ -36,19 +39,54 @@ fn interval(i: &Interval) -> String {
     )
 }
 
-fn presets(list: &[Preset]) -> String {
+fn pairs(values: &[(Param, f64)]) -> String {
+    let values: Vec<String> = values
+        .iter()
+        .map(|(param, v)| format!("{}: {}", param.name(), num(*v)))
+        .collect();
+    format!("Object.freeze({{ {} }})", values.join(", "))
+}
+
+fn air(a: &Option<Air>) -> String {
+    a.map_or("null".into(), |a| {
+        format!(
+            "Object.freeze({{ rho: {}, viscosity: {}, soundSpeed: {} }})",
+            num(a.density),
+            num(a.viscosity),
+            num(a.sound_speed)
+        )
+    })
+}
+
+fn projectiles() -> String {
     let mut out = String::from("Object.freeze([\n");
-    for p in list {
-        let values: Vec<String> = p
-            .values
-            .iter()
-            .map(|(param, v)| format!("{}: {}", param.name(), num(*v)))
-            .collect();
+    for p in &PROJECTILES {
+        let b = p.ball;
         let _ = writeln!(
             out,
-            "  Object.freeze({{ id: {:?}, values: Object.freeze({{ {} }}) }}),",
+            "  Object.freeze({{\n    id: {:?}, values: {},\n    ball: Object.freeze({{ mass: {}, diameter: {}, cd: {} }}),\n    source: {:?},\n  }}),",
             p.id,
-            values.join(", ")
+            pairs(p.paper),
+            num(b.mass),
+            num(b.diameter),
+            num(b.cd),
+            p.source
+        );
+    }
+    out.push_str("])");
+    out
+}
+
+fn planets() -> String {
+    let mut out = String::from("Object.freeze([\n");
+    for p in &PLANETS {
+        let _ = writeln!(
+            out,
+            "  Object.freeze({{\n    id: {:?}, values: Object.freeze({{ g: {} }}),\n    air: {},\n    source: {:?},\n  }}),",
+            p.id,
+            num(p.g),
+            air(&p.air),
+            p.source
         );
     }
     out.push_str("])");
@@ -91,6 +129,32 @@ pub fn schema_module() -> String {
         );
     }
     out.push_str("]);\n\n");
+    out.push_str(
+        "/** The ball and its air: number fields given in place of k (ball mode). */\n\
+         export const BALL_PARAMS = Object.freeze([\n",
+    );
+    for s in &BALL_SPECS {
+        let _ = writeln!(
+            out,
+            "  Object.freeze({{\n    name: {:?}, symbol: {:?}, unit: {:?}, default: {},\n    \
+             page: Object.freeze({}),\n    domain: Object.freeze({}),\n  }}),",
+            s.name,
+            s.symbol,
+            s.unit,
+            num(s.default),
+            interval(&s.page),
+            interval(&s.domain),
+        );
+    }
+    out.push_str("]);\n\n");
+    let _ = writeln!(
+        out,
+        "/** Where the quadratic law holds: Re in [min, max], Ma below mach. */\n\
+         export const REGIME = Object.freeze({{ reynoldsMin: {}, reynoldsMax: {}, mach: {} }});\n",
+        num(REYNOLDS_RANGE.0),
+        num(REYNOLDS_RANGE.1),
+        num(MACH_LIMIT)
+    );
     let _ = writeln!(
         out,
         "/** On/off options (URL 1/0, checkboxes, set() booleans). */\nexport const FLAGS = {};\n",
@@ -103,13 +167,13 @@ pub fn schema_module() -> String {
     );
     let _ = writeln!(
         out,
-        "/** The paper's projectiles (data-preset). */\nexport const PROJECTILES = {};\n",
-        presets(&PROJECTILES)
+        "/** The paper's projectiles (data-preset): the paper's k and V0, and a real ball. */\nexport const PROJECTILES = {};\n",
+        projectiles()
     );
     let _ = writeln!(
         out,
-        "/** Surface gravity (data-gravity). */\nexport const PLANETS = {};\n",
-        presets(&PLANETS)
+        "/** The worlds (data-gravity): surface gravity and air (null: none). */\nexport const PLANETS = {};\n",
+        planets()
     );
     let _ = writeln!(
         out,

@@ -1,7 +1,23 @@
 //! Data export for lab reports: the trajectory as CSV.
 
+use crate::physics::vacuum::Vacuum;
 use crate::physics::Models;
+use crate::schema::{Param, Values};
 use std::fmt::Write;
+
+/// The header of the vacuum CSV: no drag, so no second model.
+pub const VACUUM_CSV_HEADER: &str = "t_s,x_m,y_m,V_m_per_s,theta_deg";
+
+/// The drag-free flight (no air): 201 rows evenly spaced in time, launch to impact.
+pub fn vacuum_csv(v: &Vacuum) -> String {
+    let mut out = String::from(VACUUM_CSV_HEADER);
+    out.push('\n');
+    for s in v.samples(200) {
+        let [t, x, y, speed, theta] = s.map(|a| if a.abs() < 1e-12 { 0.0 } else { a + 0.0 });
+        let _ = writeln!(out, "{t:.6},{x:.6},{y:.6},{speed:.6},{theta:.6}");
+    }
+    out
+}
 
 /// The CSV header: RK4 columns, then the analytic model at the same theta.
 pub const CSV_HEADER: &str =
@@ -49,16 +65,24 @@ pub fn trajectory_csv(models: &Models) -> String {
 /// The download name, e.g. `trajectory-v0-120-theta0-45.csv`, and
 /// `trajectory-v0-120-theta0-45-h0-50.csv` from a height.
 pub fn csv_file_name(models: &Models) -> String {
-    let l = &models.launch;
-    let height = if l.h0() > 0.0 {
-        format!("-h0-{}", compact(l.h0()))
+    file_name("trajectory", models.launch.values())
+}
+
+/// The download name of the vacuum CSV: `trajectory-vacuum-v0-…`.
+pub fn vacuum_csv_name(v: &Vacuum) -> String {
+    file_name("trajectory-vacuum", v.values())
+}
+
+fn file_name(stem: &str, v: &Values) -> String {
+    let height = if v[Param::H0] > 0.0 {
+        format!("-h0-{}", compact(v[Param::H0]))
     } else {
         String::new()
     };
     format!(
-        "trajectory-v0-{}-theta0-{}{height}.csv",
-        compact(l.v0()),
-        compact(l.theta0_deg())
+        "{stem}-v0-{}-theta0-{}{height}.csv",
+        compact(v[Param::V0]),
+        compact(v[Param::Theta0])
     )
 }
 

@@ -14,8 +14,10 @@
 //! Units: metres, seconds, degrees.
 
 use crate::physics::analytic::Coefficients;
+use crate::physics::ball::{BallError, Regime, Resolved};
 use crate::physics::literature::{formula_12, formula_13};
 use crate::physics::optimum::Optimum;
+use crate::physics::vacuum::Vacuum;
 use crate::physics::{Impact, Launch, Models, ParamError, Point, Reason, Trajectory};
 use crate::schema::{Interval, Values};
 use serde::Serialize;
@@ -75,6 +77,99 @@ pub struct Solution {
     pub working: Coefficients,
     /// The launch angle that maximises L for this V0, k, g and h0.
     pub optimum: Optimum,
+    /// The ball and its air, when k came from them.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ball: Option<BallReport>,
+}
+
+/// Where k came from: the ball, its air, and the regime at launch.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BallReport {
+    /// m, kg.
+    pub mass: f64,
+    /// d, m.
+    pub diameter: f64,
+    /// c_d.
+    pub cd: f64,
+    /// rho, kg/m^3.
+    pub rho: f64,
+    /// The altitude rho came from (standard atmosphere), m.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub altitude: Option<f64>,
+    /// Whose air gives mu and a.
+    pub air: &'static str,
+    /// mu, Pa s.
+    pub viscosity: f64,
+    /// a, m/s.
+    #[serde(rename = "soundSpeed")]
+    pub sound_speed: f64,
+    /// A = pi d^2 / 4, m^2.
+    pub area: f64,
+    /// k = rho c_d A / (2 m g), s^2/m^2.
+    pub k: f64,
+    /// 1 / sqrt(k), m/s; absent in vacuum.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub vterm: Option<f64>,
+    /// Re and Ma at launch; absent in vacuum.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub regime: Option<Regime>,
+}
+
+impl BallReport {
+    /// The report of a ball launched at `v0` under gravity `g`.
+    pub fn new(r: &Resolved, g: f64, v0: f64) -> BallReport {
+        let k = r.ball.drag_factor(r.rho, g);
+        let air = r.rho > 0.0;
+        BallReport {
+            mass: r.ball.mass,
+            diameter: r.ball.diameter,
+            cd: r.ball.cd,
+            rho: r.rho,
+            altitude: r.altitude,
+            air: r.air_id,
+            viscosity: r.air.viscosity,
+            sound_speed: r.air.sound_speed,
+            area: r.ball.area(),
+            k,
+            vterm: air.then(|| 1.0 / k.sqrt()),
+            regime: air.then(|| Regime::of(&r.ball, r.rho, &r.air, v0)),
+        }
+    }
+}
+
+/// The flight where there is no air (rho = 0 in ball mode): the parabola's
+/// closed forms in place of the three drag models.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct VacuumSolution {
+    /// The launch, k = 0.
+    pub params: Values,
+    /// Apex and impact by the closed forms of `physics::vacuum`.
+    pub vacuum: VacuumFlight,
+    /// The ball (its k is 0).
+    pub ball: BallReport,
+}
+
+/// Apex and impact in vacuum.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct VacuumFlight {
+    /// x_a, H, t_a.
+    pub apex: Point,
+    /// L, T, theta_d.
+    pub impact: Impact,
+}
+
+impl VacuumSolution {
+    /// The summary of a drag-free flight.
+    pub fn new(v: &Vacuum, ball: BallReport) -> Self {
+        VacuumSolution {
+            params: *v.values(),
+            vacuum: VacuumFlight {
+                apex: v.apex(),
+                impact: v.impact(),
+            },
+            ball,
+        }
+    }
 }
 
 /// Why `solve` failed.
@@ -159,6 +254,31 @@ impl From<&ParamError> for Fault {
             reason: e.reason(),
             value: Some(e.value()),
             allowed: Some(e.allowed()),
+            message: e.to_string(),
+        }
+    }
+}
+
+impl From<&BallError> for Fault {
+    fn from(e: &BallError) -> Self {
+        use crate::physics::ball::BallError as B;
+        let (reason, value, allowed) = match *e {
+            B::NotFinite { param, value } => {
+                (Reason::NotFinite, Some(value), Some(param.spec().domain))
+            }
+            B::OutOfRange { param, value } => {
+                (Reason::OutOfRange, Some(value), Some(param.spec().domain))
+            }
+            B::Missing { .. } => (Reason::Required, None, None),
+            B::Both { .. } | B::AltitudeOffEarth => (Reason::Conflict, None, None),
+            B::UnknownAir => (Reason::Unknown, None, None),
+            B::NoAir => (Reason::NoAir, Some(0.0), None),
+        };
+        Fault {
+            param: e.param().to_string(),
+            reason,
+            value,
+            allowed,
             message: e.to_string(),
         }
     }
@@ -271,6 +391,7 @@ impl Solution {
             at,
             working: models.analytic.coefficients(),
             optimum,
+            ball: None,
         })
     }
 }

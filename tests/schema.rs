@@ -9,7 +9,7 @@ use projectile_widget::chart::ChartKind;
 use projectile_widget::codegen::{
     locales_module, schema_module, CATALOG_DIR, LOCALES_PATH, SCHEMA_PATH,
 };
-use projectile_widget::schema::{Param, FLAGS};
+use projectile_widget::schema::{BallParam, Param, FLAGS};
 
 fn repo_file(path: &str) -> String {
     let full = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path);
@@ -51,16 +51,13 @@ fn url_row(readme: &str, name: &str) -> Vec<String> {
 #[test]
 fn the_readme_url_table_agrees_with_the_schema() {
     let readme = repo_file("README.md");
-    for p in Param::ALL {
-        let s = p.spec();
-        let row = url_row(&readme, s.name);
-        assert_eq!(
-            row[2],
-            format!("{} – {}", s.page.min, s.page.max),
-            "accepted range of {}",
-            s.name
-        );
-        assert_eq!(row[3], s.default.to_string(), "default of {}", s.name);
+    let launch = Param::ALL.map(|p| (p.spec().name, p.spec().page, p.spec().default));
+    let ball = BallParam::ALL.map(|p| (p.spec().name, p.spec().page, p.spec().default));
+    for (name, page, default) in launch.into_iter().chain(ball) {
+        let row = url_row(&readme, name);
+        let range = format!("{} – {}", page.min, page.max);
+        assert_eq!(row[2], range, "accepted range of {name}");
+        assert_eq!(row[3], default.to_string(), "default of {name}");
     }
     for flag in FLAGS {
         url_row(&readme, flag);

@@ -15,6 +15,7 @@ pub mod speed;
 pub mod sweep;
 pub mod text;
 pub mod trajectory;
+pub mod vacuum;
 
 use crate::physics::optimum::Optimum;
 use crate::physics::sweep::Sweep;
@@ -302,6 +303,32 @@ pub fn axes<'a, DB: DrawingBackend + 'a>(
 
 /// A chart with f64 axes.
 pub type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// The launch level (a thin line at y = 0) and, from a height (`ground` < 0),
+/// the cliff left of the launch point, filled, and the ground at y = `ground`.
+pub fn ground_and_cliff<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    style: &Style,
+    x: &Range<f64>,
+    ground: f64,
+) -> DrawResult<DB> {
+    let muted = style.muted();
+    chart.draw_series(LineSeries::new(
+        [(x.start, 0.0), (x.end, 0.0)],
+        style.line(muted, 1.0),
+    ))?;
+    if ground < 0.0 {
+        chart.draw_series(std::iter::once(Rectangle::new(
+            [(x.start, ground), (0.0, 0.0)],
+            style.grid().filled(),
+        )))?;
+        chart.draw_series(LineSeries::new(
+            [(x.start, 0.0), (0.0, 0.0), (0.0, ground), (x.end, ground)],
+            style.line(muted, 3.0),
+        ))?;
+    }
+    Ok(())
+}
 
 /// A dashed horizontal line at `y` across `x` (an asymptote: x_as, V_term).
 pub fn level_line<DB: DrawingBackend>(

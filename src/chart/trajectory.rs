@@ -40,7 +40,7 @@ impl Frame {
         )
     }
 }
-use super::{axes, clip_below, legend, Swatch, GREEN};
+use super::{axes, clip_below, ground_and_cliff, legend, Swatch, GREEN};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -175,21 +175,7 @@ pub fn draw<DB: DrawingBackend>(
         (text.get("chart.axis.x"), text.get("chart.axis.y")),
     )?;
 
-    chart.draw_series(LineSeries::new(
-        [(xr.start, 0.0), (xr.end, 0.0)],
-        style.line(muted, 1.0),
-    ))?;
-    if cliff {
-        // The cliff (filled, left of the launch point) and the ground.
-        chart.draw_series(std::iter::once(Rectangle::new(
-            [(xr.start, ground), (0.0, 0.0)],
-            style.grid().filled(),
-        )))?;
-        chart.draw_series(LineSeries::new(
-            [(xr.start, 0.0), (0.0, 0.0), (0.0, ground), (xr.end, ground)],
-            style.line(muted, 3.0),
-        ))?;
-    }
+    ground_and_cliff(&mut chart, style, &xr, ground)?;
 
     let floor = yr.start;
     let dot = style.px(if narrow { 2.0 } else { 2.5 });

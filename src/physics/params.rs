@@ -29,6 +29,10 @@ pub enum Reason {
     TooMany,
     /// A chart could not be drawn (the canvas, not the input).
     DrawFailed,
+    /// Two ways of giving one value were both used (k and a ball).
+    Conflict,
+    /// rho = 0: no air, so no drag model (only the vacuum parabola).
+    NoAir,
 }
 
 impl Reason {
@@ -44,6 +48,8 @@ impl Reason {
             Reason::Unknown => "unknown",
             Reason::TooMany => "too-many",
             Reason::DrawFailed => "draw-failed",
+            Reason::Conflict => "conflict",
+            Reason::NoAir => "no-air",
         }
     }
 }
@@ -133,6 +139,38 @@ impl ParamError {
     }
 }
 
+/// "`name` must be > 0 m/s, got -5" or "must be in (0, 90) degrees, got 95"
+/// (`unit` empty for a pure number).
+pub fn outside_domain(
+    f: &mut fmt::Formatter<'_>,
+    name: &str,
+    d: &Interval,
+    unit: &str,
+    value: f64,
+) -> fmt::Result {
+    let unit = if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    };
+    if d.max.is_infinite() {
+        let op = if d.min_open { ">" } else { ">=" };
+        write!(f, "{name} must be {op} {}{unit}", Shown(d.min))?;
+    } else {
+        let (l, r) = (
+            if d.min_open { '(' } else { '[' },
+            if d.max_open { ')' } else { ']' },
+        );
+        write!(
+            f,
+            "{name} must be in {l}{}, {}{r}{unit}",
+            Shown(d.min),
+            Shown(d.max)
+        )?;
+    }
+    write!(f, ", got {}", Shown(value))
+}
+
 /// A unit in the words of an English message (`deg` -> `degrees`).
 pub fn unit_words(unit: &str) -> &str {
     if unit == "deg" {
@@ -147,24 +185,7 @@ impl fmt::Display for ParamError {
         match *self {
             ParamError::NotFinite { param, value } | ParamError::OutOfRange { param, value } => {
                 let s = param.spec();
-                let d = s.domain;
-                let unit = unit_words(s.unit);
-                if d.max.is_infinite() {
-                    let op = if d.min_open { ">" } else { ">=" };
-                    write!(f, "{param} must be {op} {} {unit}", Shown(d.min))?;
-                } else {
-                    let (l, r) = (
-                        if d.min_open { '(' } else { '[' },
-                        if d.max_open { ')' } else { ']' },
-                    );
-                    write!(
-                        f,
-                        "{param} must be in {l}{}, {}{r} {unit}",
-                        Shown(d.min),
-                        Shown(d.max)
-                    )?;
-                }
-                write!(f, ", got {}", Shown(value))
+                outside_domain(f, s.name, &s.domain, unit_words(s.unit), value)
             }
             ParamError::Unsupported { param, value } => {
                 let s = param.supported();

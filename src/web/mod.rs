@@ -27,14 +27,16 @@ use crate::chart::scene::{Kept, Overlays, Scene, MAX_KEPT};
 use crate::chart::text::Text;
 use crate::chart::trajectory::nearest_theta;
 use crate::chart::{ChartKind, Frame, Input, Style};
-use crate::export::{csv_file_name, trajectory_csv};
+use crate::export::{csv_file_name, trajectory_csv, vacuum_csv, vacuum_csv_name};
+use crate::physics::ball::{isa, resolve, BallError, Given};
 use crate::physics::optimum::Optimum;
 use crate::physics::params::unit_words;
 use crate::physics::sweep::Sweep;
+use crate::physics::vacuum::Vacuum;
 use crate::physics::{Launch, Models, Reason};
 use crate::probe::{at_time, probe, rows};
-use crate::schema::{Param, Values, FLAGS};
-use crate::solution::{Fault, Solution, MAX_AT};
+use crate::schema::{BallParam, Param, Values, FLAGS};
+use crate::solution::{BallReport, Fault, Solution, VacuumSolution, MAX_AT};
 use js_sys::{Array, Object, Reflect};
 use plotters::prelude::*;
 use wasm_bindgen::prelude::*;
@@ -120,10 +122,10 @@ fn only_known(obj: &JsValue, known: &[&str]) -> Result<(), JsValue> {
 }
 
 /// Every parameter of the schema from `obj`: a number, or the default when
-/// the parameter is not required and not given.
-fn values(obj: &JsValue) -> Result<Values, JsValue> {
+/// the parameter is not required and not given (`skip`: left at its default).
+fn values(obj: &JsValue, skip: Option<Param>) -> Result<Values, JsValue> {
     let mut out = Values::defaults();
-    for p in Param::ALL {
+    for p in Param::ALL.into_iter().filter(|p| Some(*p) != skip) {
         let spec = p.spec();
         let v = field(obj, spec.name);
         if v.is_undefined() && !spec.required {
@@ -150,8 +152,78 @@ fn values(obj: &JsValue) -> Result<Values, JsValue> {
     Ok(out)
 }
 
-fn launch(obj: &JsValue) -> Result<Launch, JsValue> {
-    Launch::from_values(values(obj)?).map_err(|e| js_error(&(&e).into()))
+/// What a `solve()` or `set()` call describes.
+enum Described {
+    /// A launch with drag: k given, or from a ball (`ball`).
+    Drag {
+        launch: Launch,
+        ball: Option<BallReport>,
+    },
+    /// A ball with no air (rho = 0): the vacuum parabola.
+    Vacuum { vacuum: Vacuum, ball: BallReport },
+}
+
+/// The ball parameters given in `obj` (numbers, or absent).
+fn ball_given(obj: &JsValue) -> Result<Given, JsValue> {
+    let mut given = Given::default();
+    for p in BallParam::ALL {
+        let spec = p.spec();
+        let v = field(obj, spec.name);
+        if v.is_undefined() {
+            continue;
+        }
+        given.0[p as usize] = Some(v.as_f64().ok_or_else(|| {
+            fault(
+                spec.name,
+                Reason::NotANumber,
+                format!(
+                    "{} must be a number ({}), got {}",
+                    spec.name,
+                    spec.unit,
+                    describe(&v)
+                ),
+            )
+        })?);
+    }
+    Ok(given)
+}
+
+fn param_fault(e: &crate::physics::ParamError) -> JsValue {
+    js_error(&e.into())
+}
+
+/// Reads a launch: with k, or in ball mode (`ball: true`, or any ball
+/// parameter given) with k from the ball and its air.
+fn described(obj: &JsValue) -> Result<Described, JsValue> {
+    let given = ball_given(obj)?;
+    if !(given.any() || field(obj, "ball").is_truthy()) {
+        let launch = Launch::from_values(values(obj, None)?).map_err(|e| param_fault(&e))?;
+        return Ok(Described::Drag { launch, ball: None });
+    }
+    if !field(obj, "k").is_undefined() {
+        let second = given.first().unwrap_or(BallParam::Mass).name();
+        let e = BallError::Both { first: "k", second };
+        return Err(js_error(&(&e).into()));
+    }
+    // Every launch parameter but k first (v0 before the ball, as on the page).
+    let vacuum = Vacuum::from_values(values(obj, Some(Param::K))?).map_err(|e| param_fault(&e))?;
+    let air = field(obj, "air");
+    let air = match air.as_string() {
+        Some(id) => Some(id),
+        None if air.is_undefined() => None,
+        None => return Err(js_error(&(&BallError::UnknownAir).into())),
+    };
+    let r = resolve(&given, air.as_deref()).map_err(|e| js_error(&(&e).into()))?;
+    let v = vacuum.values();
+    let ball = BallReport::new(&r, v[Param::G], v[Param::V0]);
+    if r.rho == 0.0 {
+        return Ok(Described::Vacuum { vacuum, ball });
+    }
+    let launch = Launch::from_values(v.with(Param::K, ball.k)).map_err(|e| param_fault(&e))?;
+    Ok(Described::Drag {
+        launch,
+        ball: Some(ball),
+    })
 }
 
 fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsValue> {
@@ -159,10 +231,13 @@ fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsValue> {
         .map_err(|e| fault("result", Reason::WrongType, e.to_string()))
 }
 
+/// The launch parameters, the ball's, `air`, and `extra`.
 fn names_with(extra: &[&'static str]) -> Vec<&'static str> {
     Param::ALL
         .iter()
         .map(|p| p.name())
+        .chain(BallParam::ALL.iter().map(|p| p.name()))
+        .chain(std::iter::once("air"))
         .chain(extra.iter().copied())
         .collect()
 }
@@ -208,10 +283,52 @@ fn angles(list: &JsValue) -> Result<Vec<f64>, JsValue> {
 #[wasm_bindgen]
 pub fn solve(params: JsValue) -> Result<JsValue, JsValue> {
     only_known(&params, &names_with(&["at"]))?;
-    let l = launch(&params)?;
+    let (l, ball) = match described(&params)? {
+        Described::Drag { launch, ball } => (launch, ball),
+        Described::Vacuum { .. } => return Err(js_error(&(&BallError::NoAir).into())),
+    };
     let at = angles(&field(&params, "at"))?;
-    let solution = Solution::of(&Models::new(&l), &at).map_err(|e| js_error(&(&e).into()))?;
+    let mut solution = Solution::of(&Models::new(&l), &at).map_err(|e| js_error(&(&e).into()))?;
+    solution.ball = ball;
     to_js(&solution)
+}
+
+/// Air density by the standard atmosphere at altitude `z` (m, 0 to 32000),
+/// with its viscosity and speed of sound: `{density, viscosity, soundSpeed}`,
+/// `undefined` outside.
+///
+/// # Errors
+/// Never in practice (serialisation of plain numbers).
+#[wasm_bindgen(js_name = standardAtmosphere)]
+pub fn standard_atmosphere(z: f64) -> Result<JsValue, JsValue> {
+    match isa(z) {
+        Some(air) => to_js(&air),
+        None => Ok(JsValue::UNDEFINED),
+    }
+}
+
+/// Draws one chart on its canvas with `draw` (nothing on a canvas of no size);
+/// a failure is a `draw-failed` error naming the chart.
+fn paint(
+    kind: ChartKind,
+    canvas: &HtmlCanvasElement,
+    draw: impl FnOnce(
+        &plotters::drawing::DrawingArea<canvas::MeasuredCanvas, plotters::coord::Shift>,
+    ) -> Result<Option<Frame>, String>,
+) -> Result<Option<Frame>, JsValue> {
+    if canvas.width() == 0 || canvas.height() == 0 {
+        return Ok(None);
+    }
+    let fail = |e: String| {
+        fault(
+            kind.name(),
+            Reason::DrawFailed,
+            format!("{} chart: {e}", kind.name()),
+        )
+    };
+    let backend = canvas::MeasuredCanvas::new(canvas)
+        .ok_or_else(|| fail("the canvas has no 2D context".into()))?;
+    draw(&backend.into_drawing_area()).map_err(fail)
 }
 
 /// A widget: owns its canvases and its last good state.
@@ -230,6 +347,8 @@ pub struct Widget {
     optimum: Option<([f64; 4], Optimum)>,
     /// Flights kept for comparison, oldest first, at most `MAX_KEPT`.
     kept: Vec<Kept>,
+    /// A flight with no air (ball mode, rho = 0): drawn in place of the models.
+    vacuum: Option<Vacuum>,
     /// Test hook: fail the next redraw after its first chart.
     #[cfg(feature = "test-hooks")]
     fail_next_draw: bool,
@@ -287,6 +406,7 @@ impl Widget {
             frame: None,
             optimum: None,
             kept: Vec::new(),
+            vacuum: None,
             #[cfg(feature = "test-hooks")]
             fail_next_draw: false,
         })
@@ -306,7 +426,10 @@ impl Widget {
         known.push("probe"); // the probe's angle (degrees): drawn with the launch, in one pass
         only_known(&params, &names_with(&known))?;
         let probe_theta = field(&params, "probe").as_f64().filter(|t| t.is_finite());
-        let l = launch(&params)?;
+        let (l, ball) = match described(&params)? {
+            Described::Drag { launch, ball } => (launch, ball),
+            Described::Vacuum { vacuum, ball } => return self.set_vacuum(vacuum, ball),
+        };
         let overlays = Overlays::from_flags(|name| field(&params, name).is_truthy());
         let models = Models::new(&l);
         let key = Optimum::key_of(&l);
@@ -315,8 +438,9 @@ impl Widget {
             _ => Optimum::new(&l),
         };
         let previous_optimum = self.optimum.replace((key, optimum));
-        let solution =
+        let mut solution =
             Solution::with_optimum(&models, &[], optimum).map_err(|e| js_error(&(&e).into()))?;
+        solution.ball = ball;
         let sweep = match self.sweep.take() {
             Some(s) if s.fits(&l) => Some(s),
             _ if self.wants_sweep() => Some(Sweep::widget(&l)),
@@ -330,7 +454,9 @@ impl Widget {
         );
         self.overlays = overlays;
         let previous_probe = std::mem::replace(&mut self.probe_theta, probe_theta);
+        let previous_vacuum = self.vacuum.take();
         if let Err(e) = self.redraw() {
+            self.vacuum = previous_vacuum;
             // Keep the state atomic: the charts, csv() and probe() go on
             // describing the last launch that was drawn.
             (self.scene, self.models, self.overlays, self.sweep) = previous;
@@ -382,6 +508,9 @@ impl Widget {
     /// Draws every chart, or `only` that one (the probe marker lives on the
     /// trajectory chart: moving it redraws nothing else).
     fn draw(&mut self, only: Option<ChartKind>) -> Result<(), JsValue> {
+        if let Some(v) = self.vacuum {
+            return self.draw_vacuum(&v, only);
+        }
         let (Some(scene), Some(models)) = (&self.scene, &self.models) else {
             return Ok(());
         };
@@ -409,24 +538,49 @@ impl Widget {
                 ));
             }
             let _ = i;
-            if canvas.width() == 0 || canvas.height() == 0 {
-                continue;
-            }
-            let fail = |e: String| {
-                fault(
-                    kind.name(),
-                    Reason::DrawFailed,
-                    format!("{} chart: {e}", kind.name()),
-                )
-            };
-            let backend = canvas::MeasuredCanvas::new(canvas)
-                .ok_or_else(|| fail("the canvas has no 2D context".into()))?;
-            let root = backend.into_drawing_area();
-            if let Some(frame) = kind.draw(&root, &input).map_err(|e| fail(e.to_string()))? {
+            let drawn = paint(*kind, canvas, |root| {
+                kind.draw(root, &input).map_err(|e| e.to_string())
+            })?;
+            if let Some(frame) = drawn {
                 self.frame = Some(frame);
             }
         }
         Ok(())
+    }
+
+    /// With no air: the parabola on the trajectory chart, a notice on the others.
+    fn draw_vacuum(&mut self, v: &Vacuum, only: Option<ChartKind>) -> Result<(), JsValue> {
+        let charts = self
+            .canvases
+            .iter()
+            .filter(|(kind, _)| only.is_none_or(|o| o == *kind));
+        for (kind, canvas) in charts {
+            let (style, text) = (&self.style, &self.text);
+            let drawn = paint(*kind, canvas, |root| {
+                if *kind == ChartKind::Trajectory {
+                    crate::chart::vacuum::draw(root, v, style, text).map(Some)
+                } else {
+                    crate::chart::vacuum::notice(root, style, text).map(|()| None)
+                }
+                .map_err(|e| e.to_string())
+            })?;
+            if let Some(frame) = drawn {
+                self.frame = Some(frame);
+            }
+        }
+        Ok(())
+    }
+
+    /// Shows a drag-free flight (rho = 0); on a drawing failure the previous
+    /// state stays, redrawn.
+    fn set_vacuum(&mut self, v: Vacuum, ball: BallReport) -> Result<JsValue, JsValue> {
+        let previous = self.vacuum.replace(v);
+        if let Err(e) = self.redraw() {
+            self.vacuum = previous;
+            let _ = self.redraw();
+            return Err(e);
+        }
+        to_js(&VacuumSolution::new(&v, ball))
     }
 }
 
@@ -439,6 +593,9 @@ impl Widget {
     /// # Errors
     /// If the chart cannot be redrawn.
     pub fn keep(&mut self) -> Result<JsValue, JsValue> {
+        if self.vacuum.is_some() {
+            return self.kept_list(); // a parabola is not one of the drag flights compared
+        }
         if let Some(scene) = &self.scene {
             if self.kept.len() == MAX_KEPT {
                 self.kept.remove(0);
@@ -477,13 +634,22 @@ impl Widget {
     /// # Errors
     /// Never in practice (serialisation of plain numbers).
     pub fn flight_at(&self, t: f64) -> Result<JsValue, JsValue> {
-        let (Some(m), Some(f)) = (self.models.as_ref(), self.frame.as_ref()) else {
+        let Some(f) = self.frame.as_ref() else {
             return Ok(JsValue::UNDEFINED);
         };
-        let Some((x, y, vx, vy)) = at_time(m, if t.is_finite() { t } else { 0.0 }) else {
-            return Ok(JsValue::UNDEFINED);
+        let t = if t.is_finite() { t } else { 0.0 };
+        let (v0, end, (x, y, vx, vy)) = match (&self.vacuum, &self.models) {
+            (Some(v), _) => {
+                let end = v.impact().t;
+                (v.values()[Param::V0], end, v.at_time(t.clamp(0.0, end)))
+            }
+            (None, Some(m)) => match at_time(m, t) {
+                Some(state) => (m.launch.v0(), m.numeric.impact.t, state),
+                None => return Ok(JsValue::UNDEFINED),
+            },
+            (None, None) => return Ok(JsValue::UNDEFINED),
         };
-        let scale = 0.35 * (f.x.end - f.x.start) / m.launch.v0();
+        let scale = 0.35 * (f.x.end - f.x.start) / v0;
         let px = |a: f64, b: f64| {
             let (p, q) = f.to_pixel(a, b);
             [p, q]
@@ -502,7 +668,7 @@ impl Widget {
             hy: [f64; 2],
         }
         to_js(&At {
-            t: t.clamp(0.0, m.numeric.impact.t),
+            t: t.clamp(0.0, end),
             x,
             y,
             vx,
@@ -521,6 +687,9 @@ impl Widget {
     /// # Errors
     /// Never in practice (serialisation of plain numbers).
     pub fn probe_reading(&self) -> Result<JsValue, JsValue> {
+        if self.vacuum.is_some() {
+            return Ok(JsValue::UNDEFINED);
+        }
         match (&self.models, self.probe_theta) {
             (Some(m), Some(th)) => match probe(m, th) {
                 Some(p) => to_js(&p),
@@ -539,6 +708,9 @@ impl Widget {
     pub fn probe(&mut self, theta_deg: Option<f64>) -> Result<JsValue, JsValue> {
         self.probe_theta = theta_deg.filter(|t| t.is_finite());
         self.draw(Some(ChartKind::Trajectory))?;
+        if self.vacuum.is_some() {
+            return Ok(JsValue::UNDEFINED); // the probe reads the drag models
+        }
         match (&self.models, self.probe_theta) {
             (Some(m), Some(th)) => match probe(m, th) {
                 Some(p) => to_js(&p),
@@ -552,7 +724,7 @@ impl Widget {
     /// pixel (px, py) of the trajectory canvas.
     pub fn probe_at(&self, px: f64, py: f64) -> Option<f64> {
         let (m, f) = (self.models.as_ref()?, self.frame.as_ref()?);
-        if !(px.is_finite() && py.is_finite()) {
+        if self.vacuum.is_some() || !(px.is_finite() && py.is_finite()) {
             return None;
         }
         nearest_theta(&m.numeric.samples, f, px, py)
@@ -564,17 +736,40 @@ impl Widget {
     /// # Errors
     /// Never in practice (serialisation of plain numbers).
     pub fn points(&self, n: usize) -> Result<JsValue, JsValue> {
+        if let Some(v) = &self.vacuum {
+            #[derive(serde::Serialize)]
+            struct Row {
+                t: f64,
+                x: f64,
+                y: f64,
+                v: f64,
+                theta: f64,
+            }
+            let r: Vec<Row> = v
+                .samples(n.saturating_sub(1))
+                .into_iter()
+                .map(|[t, x, y, v, theta]| Row { t, x, y, v, theta })
+                .collect();
+            return to_js(&r);
+        }
         let r = self.models.as_ref().map(|m| rows(m, n)).unwrap_or_default();
         to_js(&r)
     }
 
-    /// The current trajectory as CSV (see `crate::export`).
+    /// The current trajectory as CSV (see `crate::export`; with no air, the parabola).
     pub fn csv(&self) -> String {
+        if let Some(v) = &self.vacuum {
+            return vacuum_csv(v);
+        }
         self.models.as_ref().map(trajectory_csv).unwrap_or_default()
     }
 
-    /// The CSV download name, e.g. `trajectory-v0-120-theta0-45.csv`.
+    /// The CSV download name, e.g. `trajectory-v0-120-theta0-45.csv`
+    /// (`trajectory-vacuum-…` with no air).
     pub fn csv_name(&self) -> String {
+        if let Some(v) = &self.vacuum {
+            return vacuum_csv_name(v);
+        }
         self.models
             .as_ref()
             .map(csv_file_name)

@@ -2,7 +2,7 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import {
-  DEFAULTS, PARAM, PARAM_NAMES, checkValue, parseFlag, parseNumber, problemError, problemOf, problemText,
+  AIRS, BALL_NAMES, DEFAULTS, PARAM, PARAM_NAMES, checkValue, launchParams, parseFlag, parseNumber, problemError, problemOf, problemText,
   sliderRange, sliderValueOf, validateCharts, validateParams, valueFromSlider,
 } from "../../www/js/params.js";
 import { PARAMS } from "../../www/js/schema.js";
@@ -10,7 +10,13 @@ import { english as text } from "../../www/js/text.js";
 
 test("the parameters, their order and the default launch come from the schema", () => {
   assert.deepEqual(PARAM_NAMES, ["v0", "theta0", "k", "g", "h0"]);
-  assert.deepEqual(DEFAULTS, { v0: 120, theta0: 45, k: 0.000625, g: 9.81, h0: 0, vacuum: false, compare: false, twoterm: false, descent: false });
+  assert.deepEqual(BALL_NAMES, ["mass", "diameter", "cd", "rho", "altitude"]);
+  assert.deepEqual(DEFAULTS, {
+    v0: 120, theta0: 45, k: 0.000625, g: 9.81, h0: 0,
+    mass: 0.145, diameter: 0.074, cd: 0.34, rho: 1.225, altitude: null, air: "earth",
+    vacuum: false, compare: false, twoterm: false, descent: false, ball: false,
+  });
+  assert.deepEqual(AIRS, ["earth", "mars", "titan"]);
   for (const p of PARAMS) {
     assert.ok(p.page.min <= p.default && p.default <= p.page.max, p.name);
     assert.ok(p.supported.min <= p.page.min && p.page.max <= p.supported.max, p.name);
@@ -63,8 +69,28 @@ test("problemText words every problem, naming the parameter, its value and its r
   assert.equal(t({ param: "h0", reason: "out-of-range", value: -1, min: 0, max: Infinity, minOpen: false, maxOpen: true }),
     "h0 must be >= 0 m, got -1");
   assert.equal(t(checkValue("h0", 2000)), "h0 must be between 0 and 1000 m, got 2000.");
-  assert.match(t({ param: "speed", reason: "unknown" }), /^unknown parameter speed: expected one of v0, theta0, k, g, h0, vacuum, compare, twoterm, descent$/);
+  assert.match(t({ param: "speed", reason: "unknown" }), /^unknown parameter speed: expected one of v0, theta0, k, g, h0, mass, diameter, cd, rho, altitude, air, vacuum, compare, twoterm, descent, ball$/);
+  assert.equal(t({ param: "k", reason: "conflict" }),
+    "k and the ball (mass, diameter, cd, rho, altitude) cannot both be given: in ball mode k comes from the ball.");
+  assert.equal(t({ param: "air", reason: "unknown" }),
+    "air must be one of earth, mars, titan: the world whose air gives the viscosity and the speed of sound.");
+  assert.equal(t(checkValue("mass", 0)), "mass must be between 0.001 and 10 kg, got 0.");
   assert.equal(t({ param: "vacuum", reason: "wrong-type" }), "vacuum must be true or false");
+});
+
+test("ball mode: set() parameters without k, the mode implied by what is given", () => {
+  const s = { ...DEFAULTS, ball: true };
+  assert.deepEqual(launchParams(s), { v0: 120, theta0: 45, g: 9.81, h0: 0, mass: 0.145, diameter: 0.074, cd: 0.34, rho: 1.225, air: "earth" });
+  assert.deepEqual(launchParams({ ...s, altitude: 2000 }).altitude, 2000);
+  assert.equal("rho" in launchParams({ ...s, altitude: 2000 }), false);
+  assert.deepEqual(launchParams(DEFAULTS), { v0: 120, theta0: 45, k: 0.000625, g: 9.81, h0: 0 });
+  assert.deepEqual(validateParams({ mass: 0.2 }, text), { mass: 0.2, ball: true });
+  assert.deepEqual(validateParams({ k: 0.001 }, text), { k: 0.001, ball: false });
+  assert.deepEqual(validateParams({ rho: 0.02, air: "mars" }, text), { rho: 0.02, air: "mars", ball: true, altitude: null });
+  assert.throws(() => validateParams({ k: 0.001, mass: 0.2 }, text), (e) => e.param === "k" && e.reason === "conflict");
+  assert.deepEqual(validateParams({ ...DEFAULTS }, text).ball, false); // a whole state: ball picks the mode
+  assert.throws(() => validateParams({ air: "venus" }, text), (e) => e.param === "air");
+  assert.throws(() => validateParams({ rho: -1 }, text), (e) => e.param === "rho" && e.reason === "out-of-range");
 });
 
 test("problemOf reads only the typed fields of a thrown error", () => {

@@ -3,10 +3,23 @@
 // Owns no state: it edits the widget's `state` and reports through callbacks.
 import { fmtPlain, fmtVterm } from "./format.js";
 import {
-  FLAGS, PARAM, PARAM_NAMES, PLANETS, PROJECTILES, checkValue, parseNumber, problemText, sliderValueOf, valueFromSlider,
+  BALL_NAMES, FLAGS, PARAM, PARAM_NAMES, PLANETS, PROJECTILES, checkValue, parseNumber, problemText, sliderValueOf, valueFromSlider,
 } from "./params.js";
 
-const PRESETS = Object.fromEntries([...PROJECTILES, ...PLANETS].map((p) => [p.id, p.values]));
+const PRESETS = Object.fromEntries([...PROJECTILES, ...PLANETS].map((p) => [p.id, p]));
+const EARTH_G = PLANETS.find((p) => p.id === "earth").values.g;
+
+/**
+ * The values a preset button sets: in ball mode a projectile sets its ball and V0 and a
+ * world its gravity and air (none: rho = 0); in k mode the paper's k and V0, or gravity only.
+ */
+export function presetValues(preset, ball) {
+  if (!ball) return preset.values;
+  if (preset.ball) return { v0: preset.values.v0, ...preset.ball };
+  return preset.air
+    ? { ...preset.values, rho: preset.air.rho, air: preset.id, altitude: null }
+    : { ...preset.values, rho: 0, altitude: null };
+}
 
 export class Controls {
   /**
@@ -37,6 +50,15 @@ export class Controls {
       s.setAttribute("aria-valuetext", this.valueText(name, state[name]));
     }
     for (const name of FLAGS) scope.checkbox(name).checked = Boolean(state[name]);
+    for (const name of BALL_NAMES) {
+      const field = scope.numberField(name);
+      const v = state[name];
+      if (field !== skipField) field.value = typeof v === "number" ? this.text.num(fmtPlain(v)) : "";
+    }
+    scope.$("[data-ball-fields]").hidden = !state.ball;
+    // In ball mode k is the ball's: shown (clamped on the slider), not set.
+    scope.slider("k").disabled = state.ball;
+    scope.numberField("k").readOnly = state.ball;
     const vterm = scope.$('[data-readout="vterm"]');
     if (vterm) vterm.textContent = this.text.num(fmtVterm(state.k));
     this.syncPresets();
@@ -45,10 +67,85 @@ export class Controls {
   /** aria-pressed on the preset buttons whose values are all current. */
   syncPresets() {
     for (const b of this.scope.$$("[data-preset], [data-gravity]")) {
-      const values = PRESETS[b.dataset.preset || b.dataset.gravity];
-      const on = Boolean(values) && Object.entries(values).every(([k, v]) => this.state[k] === v);
+      const preset = PRESETS[b.dataset.preset || b.dataset.gravity];
+      const values = preset && presetValues(preset, this.state.ball);
+      const on = Boolean(values) && Object.entries(values).every(([k, v]) => k === "altitude" || this.state[k] === v);
       b.setAttribute("aria-pressed", String(on));
     }
+  }
+
+  /** The notes of ball mode from a result: regime, clamping, vacuum, the paper's k; and k mode's kept k. */
+  syncBall(r) {
+    const { scope, state, text } = this;
+    const notes = [];
+    const k = PARAM.k.page;
+    const vacuum = Boolean(r && r.vacuum);
+    const clamped = state.ball && !vacuum && r && r.ball && (r.ball.k < k.min || r.ball.k > k.max);
+    if (r && r.vacuum) notes.push(text.t("ball.note.vacuum"));
+    if (r && r.ball && r.ball.regime) for (const n of r.ball.regime.notes) notes.push(text.t(`ball.note.${n}`));
+    const kNote = scope.$('[data-note="k-ball"]');
+    kNote.hidden = !state.ball || vacuum;
+    if (state.ball && !vacuum) {
+      kNote.textContent = text.num(clamped
+        ? text.t("ball.note.clamped", { k: fmtPlain(r.ball.k), edge: fmtPlain(r.ball.k < k.min ? k.min : k.max) })
+        : text.t("ball.note.k_from_ball"));
+      if (clamped) notes.push(kNote.textContent);
+    }
+    const match = state.ball && PROJECTILES.find((p) => Object.entries(p.ball).every(([n, v]) => state[n] === v));
+    if (match && r && r.ball && !vacuum) {
+      const diff = ((r.ball.k / match.values.k - 1) * 100).toFixed(1);
+      notes.push(text.t("ball.note.paper", { ball: text.t(`preset.${match.id}`), paper: fmtPlain(match.values.k), k: fmtPlain(r.ball.k), diff }));
+    }
+    scope.$("[data-ball-notes]").replaceChildren(...notes.map((n) => {
+      const li = document.createElement("li");
+      li.textContent = text.num(n);
+      return li;
+    }));
+    const kept = scope.$('[data-note="kept-k"]');
+    kept.hidden = state.ball || state.g === EARTH_G;
+    if (!kept.hidden) kept.textContent = text.num(text.t("ball.note.kept_k", { k: fmtPlain(state.k), g: fmtPlain(state.g), ratio: fmtPlain(2 * state.g * state.k) }));
+  }
+
+  /** Ball mode's number fields: a value in its page range, or (altitude) empty for "use rho". */
+  wireBall() {
+    const { scope, state, on } = this;
+    for (const name of BALL_NAMES) {
+      const field = scope.numberField(name);
+      field.addEventListener("input", () => {
+        const raw = field.value;
+        if (name === "altitude" && raw.trim() === "") {
+          this.messages.field(name, null);
+          state.altitude = null;
+          on.changed();
+          return;
+        }
+        const value = parseNumber(raw, this.text.decimal);
+        let problem = checkValue(name, value, raw);
+        if (!problem && name === "altitude" && state.air !== "earth") problem = { param: name, reason: "conflict" };
+        this.messages.field(name, problem && (problem.reason === "conflict" ? this.text.t("check.altitude_earth") : problemText(problem, this.text)));
+        if (problem) return; // keep the last valid state drawn
+        state[name] = value;
+        if (name === "rho") state.altitude = null;
+        this.sync(field);
+        on.changed();
+      });
+      field.addEventListener("change", () => {
+        if (!field.hasAttribute("aria-invalid")) this.sync();
+      });
+    }
+    scope.checkbox("ball").addEventListener("change", (ev) => {
+      state.ball = ev.currentTarget.checked;
+      const k = PARAM.k.page;
+      if (!state.ball) state.k = Math.min(k.max, Math.max(k.min, Number(state.k.toPrecision(3))));
+      this.sync();
+      on.changed();
+    });
+    const sources = [...PROJECTILES, ...PLANETS].map((p) => {
+      const li = document.createElement("li");
+      li.textContent = `${this.text.t(p.ball ? `preset.${p.id}` : `planet.${p.id}`, { g: fmtPlain(p.values.g) })}: ${p.source}`;
+      return li;
+    });
+    scope.$("[data-ball-sources]").replaceChildren(...sources);
   }
 
   setDisabled(disabled) {
@@ -82,7 +179,8 @@ export class Controls {
         if (!field.hasAttribute("aria-invalid")) field.value = this.text.num(fmtPlain(state[name]));
       });
     }
-    for (const name of FLAGS) {
+    this.wireBall();
+    for (const name of FLAGS.filter((f) => f !== "ball")) {
       scope.checkbox(name).addEventListener("change", (ev) => {
         state[name] = ev.currentTarget.checked;
         on.changed();
@@ -90,8 +188,8 @@ export class Controls {
     }
     for (const b of scope.$$("[data-preset], [data-gravity]")) {
       b.addEventListener("click", () => {
-        const values = PRESETS[b.dataset.preset || b.dataset.gravity];
-        if (values) on.apply(values);
+        const preset = PRESETS[b.dataset.preset || b.dataset.gravity];
+        if (preset) on.apply(presetValues(preset, state.ball));
       });
     }
     scope.$('[data-action="reset"]').addEventListener("click", () => on.reset());

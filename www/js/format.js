@@ -82,10 +82,32 @@ export function relError(r, model) {
   return ((v - ref) / Math.abs(ref)) * 100;
 }
 
+/** `digits` significant digits, exponent form ("6.08e5") from 1e5 up or below 1e-4. */
+export function fmtSigDigits(x, digits) {
+  if (!isNum(x)) return DASH;
+  const a = Math.abs(x);
+  if (a !== 0 && (a < 1e-4 || a >= 1e5)) {
+    const [m, e] = x.toExponential(digits - 1).split("e");
+    return `${m}e${e.replace("+", "")}`;
+  }
+  return String(Number(x.toPrecision(digits)));
+}
+
+/** The ball's readouts: k and the area to 4 significant digits, Re to 3, Ma and V_term fixed. */
+const BALL_FORMAT = {
+  "ball.k": (v) => fmtSigDigits(v, 4),
+  "ball.area": (v) => fmtSigDigits(v, 4),
+  "ball.vterm": (v) => (isNum(v) ? v.toFixed(1) : DASH),
+  "ball.rho": (v) => fmtSigDigits(v, 4),
+  "ball.regime.reynolds": (v) => fmtSigDigits(v, 3),
+  "ball.regime.mach": (v) => (isNum(v) ? v.toFixed(2) : DASH),
+};
+
 /** Text for one `data-readout` key of a solve() result (`k` for the terminal speed). */
 export function readoutText(key, r, k) {
   if (key === "vterm") return fmtVterm(k);
   if (!r) return DASH;
+  if (BALL_FORMAT[key]) return BALL_FORMAT[key](getPath(r, key));
   const err = key.match(/^asymptote\.(\w+)\.error$/);
   if (err) return fmtPercent(relError(r, err[1]));
   const v = getPath(r, key);

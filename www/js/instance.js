@@ -9,7 +9,7 @@ import { getPath } from "./format.js";
 import { KeptFlights } from "./kept.js";
 import { widgetMarkup } from "./markup.js";
 import { Messages } from "./messages.js";
-import { DEFAULTS, FLAGS, PARAM, PARAM_NAMES } from "./params.js";
+import { DEFAULTS, FLAGS, PARAM, launchParams } from "./params.js";
 import { PRESENT_SCALE, Presentation } from "./present.js";
 import { Probe } from "./probe.js";
 import { liveSummary, updateDescriptions, updateReadouts, updateTable } from "./readouts.js";
@@ -17,8 +17,11 @@ import { Surface } from "./surface.js";
 import { english, loadText } from "./text.js";
 import { ensureStylesheet, loadWasm } from "./wasm.js";
 
-/** The parameters and flags of a state, as get() returns them. */
-export const stateOf = (s) => Object.fromEntries([...PARAM_NAMES, ...FLAGS].map((n) => [n, FLAGS.includes(n) ? Boolean(s[n]) : s[n]]));
+/** The parameters and flags of a state, as get() returns them (and set() takes back). */
+export const stateOf = (s) => ({
+  ...launchParams(s),
+  ...Object.fromEntries(FLAGS.map((n) => [n, Boolean(s[n])])),
+});
 
 export class Instance {
   constructor(element, { values, charts, onChange, locale }) {
@@ -89,7 +92,8 @@ export class Instance {
     this.exporter = new Exporter(scope, text, widget, () => this.lastGood, (title, why) =>
       this.messages.alert("calc", { title, text: why, dismissible: true }));
     this.kept = new KeptFlights(scope, text, widget);
-    this.flight = new Flight(scope, text, widget, () => getPath(this.result, "impact.numeric.t") || 0);
+    this.flight = new Flight(scope, text, widget, () =>
+      getPath(this.result, "impact.numeric.t") || getPath(this.result, "vacuum.impact.t") || 0);
     this.controls.sync();
     this.controls.wire();
     this.kept.wire();
@@ -221,29 +225,41 @@ export class Instance {
   /** Push the current state to the widget; on failure restore the last good state. */
   compute() {
     const params = stateOf(this.state);
+    const active = () => {
+      const el = document.activeElement;
+      return el && el.type === "text" && this.root.contains(el) ? el : null;
+    };
     let r;
     try {
       r = this.widget.set({ ...params, probe: this.probe.target(params.theta0) });
     } catch (e) {
       this.reportCalcError(e);
       Object.assign(this.state, this.lastGood);
-      const active = document.activeElement;
-      this.controls.sync(active && active.type === "text" && this.root.contains(active) ? active : null);
+      this.controls.sync(active());
       return;
     }
     this.result = r;
-    this.lastGood = { ...params };
+    if (r && r.ball) {
+      // k (and rho, from an altitude) as the ball gave them
+      this.state.k = r.ball.k;
+      this.state.rho = r.ball.rho;
+      this.controls.sync(active());
+    }
+    this.lastGood = { ...this.state };
     const { scope, text } = this;
+    const vacuum = Boolean(r && r.vacuum);
+    this.root.dataset.mode = vacuum ? "vacuum" : this.state.ball ? "ball" : "k";
     this.messages.alert("calc", null);
     updateReadouts(scope, text, r, this.state.k);
-    updateDescriptions(scope, text, this.charts, r, r && r.params ? r.params : this.lastGood, this.lastGood);
+    updateDescriptions(scope, text, this.charts, r, r && r.params ? r.params : params, this.state);
     this.controls.syncPresets();
+    this.controls.syncBall(r);
     this.probe.relaunch(params.theta0);
     this.flight.relaunch();
     updateTable(scope, text, this.widget);
     this.messages.announce(() => this.result && liveSummary(text, this.result));
     this.root.dataset.state = "ready";
-    const detail = { params: { ...this.lastGood }, result: r };
+    const detail = { params: { ...params }, result: r };
     if (typeof this.onChange === "function") {
       try {
         this.onChange(detail);

@@ -127,14 +127,33 @@ function optimumTable(text) {
           </div>`;
 }
 
+/** With no air: the parabola's apex and impact by their closed forms. */
+function vacuumTable(text) {
+  const rows = [["results.H", "vacuum.apex.y", "results.H.title", "results.H.unit"], ...EVENTS.map(([l, p, sub]) => [l, `vacuum.${p.replace(".{m}", "")}`, sub])];
+  const body = rows.map(([label, path, sub, unit]) => `
+                <tr><th scope="row">${text.html(label)}${unit ? text.html(unit) : ""} <span class="sub-label">${text.html(sub)}</span></th><td class="num" data-readout="${path}">—</td></tr>`).join("");
+  return `
+          <div class="table-wrap vacuum-only">
+            <table class="readouts">
+              <caption>${text.html("results.vacuum.caption")}</caption>
+              <thead>
+                <tr><th scope="col">${text.html("results.quantity")}</th><th scope="col" class="num">${text.html("results.vacuum")}</th></tr>
+              </thead>
+              <tbody>${body}
+              </tbody>
+            </table>
+            <p class="hint">${text.html("results.vacuum.note")}</p>
+          </div>`;
+}
+
 /** The results panel. */
 export function resultsMarkup(id, text) {
   return `
       <section class="panel results" aria-labelledby="${id("results-heading")}">
         <h2 id="${id("results-heading")}">${text.html("results.heading")}</h2>
-        <div class="tables">${asymptoteTable(text)}${eventsTable(text)}${optimumTable(text)}
+        <div class="tables">${vacuumTable(text)}<div class="drag-only">${asymptoteTable(text)}</div><div class="drag-only">${eventsTable(text)}</div><div class="drag-only">${optimumTable(text)}</div>
         </div>
         ${dataTable(text)}
-        ${working(text)}
+        <div class="drag-only">${working(text)}</div>
       </section>`;
 }

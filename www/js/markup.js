@@ -3,7 +3,7 @@
 // the URL, an input or a caller is ever put here; values are written later with
 // textContent. The results panel is in markup-results.js.
 import { fmtPlain } from "./format.js";
-import { PARAM, PARAM_NAMES, PLANETS, PROJECTILES, FLAGS, sliderRange } from "./params.js";
+import { BALL_NAMES, PARAM, PARAM_NAMES, PLANETS, PROJECTILES, FLAGS, sliderRange } from "./params.js";
 import { resultsMarkup } from "./markup-results.js";
 
 /** Lowest probe angle (the trajectory only approaches −90° asymptotically). */
@@ -17,7 +17,8 @@ function paramMarkup(id, name, text) {
   const describedBy = `${id(`${name}-range`)} ${id(`${name}-error`)}${hint ? ` ${id("k-vterm")}` : ""}`;
   const range = text.html("check.range", { min: text.num(fmtPlain(p.page.min)), max: text.num(fmtPlain(p.page.max)), unit: text.t(`unit.${p.unit}`) });
   const vterm = hint
-    ? `<p class="hint" id="${id("k-vterm")}">${text.html("param.k.hint")} <output data-readout="vterm" for="${id("k-number")}">—</output> ${text.html("param.k.hint_unit")}</p>`
+    ? `<p class="hint" id="${id("k-vterm")}">${text.html("param.k.hint")} <output data-readout="vterm" for="${id("k-number")}">—</output> ${text.html("param.k.hint_unit")}</p>
+       <p class="hint" data-note="k-ball" hidden></p>`
     : "";
   return `
     <div class="param" data-param="${name}">
@@ -33,6 +34,44 @@ function paramMarkup(id, name, text) {
       <span id="${id(`${name}-range`)}" class="visually-hidden">${range}</span>
       <p id="${id(`${name}-error`)}" class="field-error" role="alert" data-error="${name}" hidden></p>
     </div>`;
+}
+
+/** A number field of the ball (no slider): label with its unit, field, range, inline error. */
+function ballFieldMarkup(id, name, text) {
+  const p = PARAM[name];
+  const unit = text.html(`unit.${p.unit}`);
+  const range = text.html("check.range", { min: text.num(fmtPlain(p.page.min)), max: text.num(fmtPlain(p.page.max)), unit: text.t(`unit.${p.unit}`) });
+  return `
+          <div class="param ball-param" data-param="${name}">
+            <div class="param-head">
+              <label for="${id(`${name}-number`)}">${text.html(`param.${name}.label`)}${p.unit === "1" ? "" : ` <span class="visually-hidden">${text.html("param.in_unit", { unit: text.t(`unit.${p.unit}.words`) })}</span>`}</label>
+              <span class="param-input">
+                <input id="${id(`${name}-number`)}" type="text" name="${name}" inputmode="decimal" autocomplete="off" spellcheck="false" aria-describedby="${id(`${name}-range`)} ${id(`${name}-error`)}">
+                <span class="unit">${unit}</span>
+              </span>
+            </div>
+            <span id="${id(`${name}-range`)}" class="visually-hidden">${range}</span>
+            <p id="${id(`${name}-error`)}" class="field-error" role="alert" data-error="${name}" hidden></p>
+          </div>`;
+}
+
+/** The ball and its air: where k comes from (ball mode), with Re, Ma and notes. */
+function ballMarkup(id, text) {
+  return `
+        <fieldset class="ball" data-ball-panel>
+          <legend>${text.html("ball.legend")}</legend>
+          <label class="check"><input type="checkbox" name="ball"><span>${text.html("flag.ball")}</span></label>
+          <div class="ball-fields" data-ball-fields>
+            ${BALL_NAMES.map((n) => ballFieldMarkup(id, n, text)).join("")}
+            <p class="formula">${text.html("ball.formula")} <output data-readout="ball.k">—</output> ${text.html("unit.s^2/m^2")}, ${text.html("ball.vterm")} <output data-readout="ball.vterm">—</output> ${text.html("unit.m/s")}</p>
+            <p class="formula">${text.html("ball.regime")} Re = <output data-readout="ball.regime.reynolds">—</output>, Ma = <output data-readout="ball.regime.mach">—</output></p>
+            <ul class="ball-notes" data-ball-notes></ul>
+            <details class="sources">
+              <summary>${text.html("ball.sources")}</summary>
+              <ul data-ball-sources></ul>
+            </details>
+          </div>
+        </fieldset>`;
 }
 
 function probeMarkup(id, text) {
@@ -108,6 +147,7 @@ function controlsMarkup(id, text) {
       <h2 id="${id("controls-heading")}">${text.html("controls.heading")}</h2>
       <form class="controls-form" data-controls novalidate>
         ${PARAM_NAMES.map((n) => paramMarkup(id, n, text)).join("")}
+        ${ballMarkup(id, text)}
         <fieldset class="presets">
           <legend>${text.html("presets.legend")}</legend>
           <div class="button-row">
@@ -119,10 +159,11 @@ function controlsMarkup(id, text) {
           <div class="button-row">
             ${presetButtons(PLANETS, "data-gravity", text, planet)}
           </div>
+          <p class="hint" data-note="kept-k" hidden></p>
         </fieldset>
         <fieldset class="toggles">
           <legend>${text.html("flags.legend")}</legend>
-          ${FLAGS.map((f) => `<label class="check"><input type="checkbox" name="${f}"><span>${text.html(`flag.${f}`)}</span></label>`).join("\n          ")}
+          ${FLAGS.filter((f) => f !== "ball").map((f) => `<label class="check"><input type="checkbox" name="${f}"><span>${text.html(`flag.${f}`)}</span></label>`).join("\n          ")}
         </fieldset>
         <div class="button-row actions">
           <button type="button" data-action="reset">${text.html("action.reset")}</button>

@@ -1,20 +1,47 @@
 // The launch parameters as the page sees them: built from the Rust schema
 // (schema.js), with strict parsing and validation that report problems as data
 // ({param, reason, value, min, max, ...}), and one function that words a problem.
-import { CHARTS, FLAGS, PARAMS, PLANETS, PROJECTILES } from "./schema.js";
+import { BALL_PARAMS, CHARTS, FLAGS, PARAMS, PLANETS, PROJECTILES, REGIME } from "./schema.js";
 import { fmtPlain } from "./format.js";
 
-export { CHARTS, FLAGS, PLANETS, PROJECTILES };
+export { CHARTS, FLAGS, PLANETS, PROJECTILES, REGIME };
 
-/** name -> spec. */
-export const PARAM = Object.freeze(Object.fromEntries(PARAMS.map((p) => [p.name, p])));
+/** name -> spec, for the launch parameters and the ball's (which have no slider). */
+export const PARAM = Object.freeze(Object.fromEntries([...PARAMS, ...BALL_PARAMS].map((p) => [p.name, p])));
+/** The launch parameters (a slider and a field each). */
 export const PARAM_NAMES = Object.freeze(PARAMS.map((p) => p.name));
+/** The ball and its air (a field each): given in place of k in ball mode. */
+export const BALL_NAMES = Object.freeze(BALL_PARAMS.map((p) => p.name));
+/** The worlds with air: the values of `air` (whose viscosity and speed of sound give Re and Ma). */
+export const AIRS = Object.freeze(PLANETS.filter((p) => p.air).map((p) => p.id));
 
-/** The default launch (the paper's Figure 4), with every flag off. */
+/**
+ * The default launch (the paper's Figure 4), with every flag off; the ball is the
+ * baseball in Earth's sea-level air (altitude null: rho is given, not an altitude).
+ */
 export const DEFAULTS = Object.freeze({
   ...Object.fromEntries(PARAMS.map((p) => [p.name, p.default])),
+  ...Object.fromEntries(BALL_PARAMS.map((p) => [p.name, p.default])),
+  altitude: null,
+  air: "earth",
   ...Object.fromEntries(FLAGS.map((f) => [f, false])),
 });
+
+/**
+ * The parameters of `set()` for a state: the launch with k, or in ball mode the launch
+ * without k and the ball (its altitude in place of rho when one was given) with its air.
+ */
+export function launchParams(s) {
+  const out = {};
+  for (const n of PARAM_NAMES) if (!(s.ball && n === "k")) out[n] = s[n];
+  if (s.ball) {
+    for (const n of BALL_NAMES) if (n !== "altitude" && n !== "rho") out[n] = s[n];
+    if (typeof s.altitude === "number") out.altitude = s.altitude;
+    else out.rho = s.rho;
+    out.air = s.air;
+  }
+  return out;
+}
 
 const NUMBER_RE = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?$/;
 
@@ -75,10 +102,14 @@ export function problemText(p, text) {
   const spec = PARAM[p.param];
   const base = { param: p.param, value: fmtPlain(p.value), min: String(p.min), max: String(p.max) };
   if (!spec) {
-    if (p.reason === "unknown") return text.t("check.unknown", { ...base, names: [...PARAM_NAMES, ...FLAGS].join(", ") });
+    if (p.param === "air") return text.t("check.air", { ...base, airs: AIRS.join(", ") });
+    if (p.reason === "unknown") return text.t("check.unknown", { ...base, names: [...PARAM_NAMES, ...BALL_NAMES, "air", ...FLAGS].join(", ") });
     if (p.reason === "too-many") return text.t("check.too_many", base);
+    if (p.reason === "conflict") return text.t("check.conflict", { ...base, names: BALL_NAMES.join(", ") });
     return text.t("check.flag", base);
   }
+  if (p.reason === "conflict") return text.t("check.conflict", { ...base, names: BALL_NAMES.join(", ") });
+  if (p.reason === "no-air") return text.t("check.no_air", base);
   const unit = text.t(`unit.${spec.unit}`);
   const range = text.t("check.range", { min: fmtPlain(spec.page.min), max: fmtPlain(spec.page.max), unit });
   const onPage = p.minOpen === false && p.maxOpen === false && p.min === spec.page.min && p.max === spec.page.max;
@@ -136,8 +167,20 @@ export function validateParams(params, text, options = []) {
   if (params === undefined || params === null) return {};
   if (typeof params !== "object") throw Object.assign(new TypeError("params must be an object"), { param: "params", reason: "wrong-type" });
   const values = {};
+  const keys = Object.keys(params);
+  const ballKey = keys.find((k) => BALL_NAMES.includes(k));
+  // `ball` picks the mode (the other mode's values are kept for later); without it,
+  // k and a ball together are ambiguous.
+  if (params.ball === undefined && keys.includes("k") && ballKey) {
+    throw problemError({ param: "k", reason: "conflict" }, text);
+  }
   for (const [key, value] of Object.entries(params)) {
-    if (PARAM[key]) {
+    if (key === "altitude" && value === null) {
+      values.altitude = null; // rho is given, not an altitude
+    } else if (key === "air") {
+      if (!AIRS.includes(value)) throw problemError({ param: "air", reason: "unknown" }, text);
+      values.air = value;
+    } else if (PARAM[key]) {
       const problem = checkValue(key, value);
       if (problem) throw problemError(problem, text);
       values[key] = value;
@@ -148,6 +191,11 @@ export function validateParams(params, text, options = []) {
       throw problemError({ param: key, reason: "unknown" }, text);
     }
   }
+  // A ball parameter means ball mode, k means k mode, unless `ball` says otherwise;
+  // rho given means rho, not an altitude.
+  if (params.ball === undefined && ballKey) values.ball = true;
+  if (params.ball === undefined && keys.includes("k")) values.ball = false;
+  if (keys.includes("rho") && !keys.includes("altitude")) values.altitude = null;
   return values;
 }
 

@@ -10,8 +10,21 @@ export function updateReadouts(scope, text, r, k) {
   for (const el of scope.$$("[data-readout]")) el.textContent = text.num(readoutText(el.dataset.readout, r, k));
 }
 
+/** With no air: the parabola on the trajectory chart, why the others are empty. */
+function describeVacuum(text, r) {
+  const v = (key) => readoutText(key, r);
+  const noair = text.t("desc.noair");
+  return {
+    trajectory: text.t("desc.vacuum", {
+      h: v("vacuum.apex.y"), xa: v("vacuum.apex.x"), l: v("vacuum.impact.x"), t: v("vacuum.impact.t"), thetad: v("vacuum.impact.theta"),
+    }),
+    angle: noair, approximation: noair, sweep: noair, speed: noair,
+  };
+}
+
 /** The text alternative of each chart. `p` is the launch, `flags` the overlays. */
 export function describeCharts(text, r, p, flags) {
+  if (r && r.vacuum) return describeVacuum(text, r);
   const v = (key) => readoutText(key, r);
   const args = {
     v0: fmtPlain(p.v0), theta0: fmtPlain(p.theta0), k: fmtPlain(p.k),
@@ -51,10 +64,12 @@ export function updateDescriptions(scope, text, charts, r, p, flags) {
 /** The live region's summary of a result. */
 export function liveSummary(text, r) {
   const v = (key) => readoutText(key, r);
+  if (r.vacuum) return text.t("live.vacuum", { h: v("vacuum.apex.y"), l: v("vacuum.impact.x"), t: v("vacuum.impact.t") });
+  const ball = r.ball ? text.t("live.ball", { k: v("ball.k"), vterm: v("ball.vterm") }) : "";
   return text.t("live.summary", {
     x11: v("asymptote.analytic"), xexact: v("asymptote.exact"),
     h: v("apex.exact.y"), l: v("impact.exact.x"), t: v("impact.exact.t"),
-  }) + text.t("live.optimum", { theta0: v("optimum.exact.theta0"), l: v("optimum.exact.range") });
+  }) + text.t("live.optimum", { theta0: v("optimum.exact.theta0"), l: v("optimum.exact.range") }) + ball;
 }
 
 /** Fill the data table (only while it is open). */

@@ -37,24 +37,85 @@ export const PARAMS = Object.freeze([
   }),
 ]);
 
+/** The ball and its air: number fields given in place of k (ball mode). */
+export const BALL_PARAMS = Object.freeze([
+  Object.freeze({
+    name: "mass", symbol: "m", unit: "kg", default: 0.145,
+    page: Object.freeze({ min: 0.001, max: 10, minOpen: false, maxOpen: false }),
+    domain: Object.freeze({ min: 0, max: Infinity, minOpen: true, maxOpen: true }),
+  }),
+  Object.freeze({
+    name: "diameter", symbol: "d", unit: "m", default: 0.074,
+    page: Object.freeze({ min: 0.001, max: 1, minOpen: false, maxOpen: false }),
+    domain: Object.freeze({ min: 0, max: Infinity, minOpen: true, maxOpen: true }),
+  }),
+  Object.freeze({
+    name: "cd", symbol: "c_d", unit: "1", default: 0.34,
+    page: Object.freeze({ min: 0.01, max: 2, minOpen: false, maxOpen: false }),
+    domain: Object.freeze({ min: 0, max: Infinity, minOpen: true, maxOpen: true }),
+  }),
+  Object.freeze({
+    name: "rho", symbol: "ρ", unit: "kg/m^3", default: 1.225,
+    page: Object.freeze({ min: 0, max: 100, minOpen: false, maxOpen: false }),
+    domain: Object.freeze({ min: 0, max: Infinity, minOpen: false, maxOpen: true }),
+  }),
+  Object.freeze({
+    name: "altitude", symbol: "z", unit: "m", default: 0,
+    page: Object.freeze({ min: 0, max: 32000, minOpen: false, maxOpen: false }),
+    domain: Object.freeze({ min: 0, max: 32000, minOpen: false, maxOpen: false }),
+  }),
+]);
+
+/** Where the quadratic law holds: Re in [min, max], Ma below mach. */
+export const REGIME = Object.freeze({ reynoldsMin: 1000, reynoldsMax: 200000, mach: 0.8 });
+
 /** On/off options (URL 1/0, checkboxes, set() booleans). */
-export const FLAGS = Object.freeze(["vacuum", "compare", "twoterm", "descent"]);
+export const FLAGS = Object.freeze(["vacuum", "compare", "twoterm", "descent", "ball"]);
 
 /** Every chart, in page order (canvas[data-chart], ?charts=). */
 export const CHARTS = Object.freeze(["trajectory", "angle", "approximation", "sweep", "speed"]);
 
-/** The paper's projectiles (data-preset). */
+/** The paper's projectiles (data-preset): the paper's k and V0, and a real ball. */
 export const PROJECTILES = Object.freeze([
-  Object.freeze({ id: "baseball", values: Object.freeze({ k: 0.000625, v0: 120 }) }),
-  Object.freeze({ id: "tennis", values: Object.freeze({ k: 0.002, v0: 70 }) }),
-  Object.freeze({ id: "badminton", values: Object.freeze({ k: 0.022, v0: 117 }) }),
+  Object.freeze({
+    id: "baseball", values: Object.freeze({ k: 0.000625, v0: 120 }),
+    ball: Object.freeze({ mass: 0.145, diameter: 0.074, cd: 0.34 }),
+    source: "Official Baseball Rules 3.01 (5 to 5.25 oz, 9 to 9.25 in around); c_d 0.3 to 0.4: Adair, The Physics of Baseball (2002), Nathan, Am. J. Phys. 76, 119 (2008)",
+  }),
+  Object.freeze({
+    id: "tennis", values: Object.freeze({ k: 0.002, v0: 70 }),
+    ball: Object.freeze({ mass: 0.058, diameter: 0.066, cd: 0.55 }),
+    source: "ITF Rules of Tennis, Appendix I (56.0 to 59.4 g, 6.54 to 6.86 cm); c_d about 0.55: Mehta and Pallis, Sports Engineering 4, 177 (2001)",
+  }),
+  Object.freeze({
+    id: "badminton", values: Object.freeze({ k: 0.022, v0: 117 }),
+    ball: Object.freeze({ mass: 0.0052, diameter: 0.062, cd: 0.6 }),
+    source: "BWF Laws of Badminton, Law 2 (4.74 to 5.50 g, feather tips on a 58 to 68 mm circle); c_d about 0.6: Cooke, Sports Engineering 2, 85 (1999)",
+  }),
 ]);
 
-/** Surface gravity (data-gravity). */
+/** The worlds (data-gravity): surface gravity and air (null: none). */
 export const PLANETS = Object.freeze([
-  Object.freeze({ id: "earth", values: Object.freeze({ g: 9.81 }) }),
-  Object.freeze({ id: "moon", values: Object.freeze({ g: 1.62 }) }),
-  Object.freeze({ id: "mars", values: Object.freeze({ g: 3.71 }) }),
+  Object.freeze({
+    id: "earth", values: Object.freeze({ g: 9.81 }),
+    air: Object.freeze({ rho: 1.225, viscosity: 1.789e-5, soundSpeed: 340.3 }),
+    source: "ISO 2533 standard atmosphere at sea level (15 C)",
+  }),
+  Object.freeze({
+    id: "moon", values: Object.freeze({ g: 1.62 }),
+    air: null,
+    source: "NASA Moon Fact Sheet (no atmosphere to speak of: about 1e-14 kg/m3)",
+  }),
+  Object.freeze({
+    id: "mars", values: Object.freeze({ g: 3.71 }),
+    air: Object.freeze({ rho: 0.02, viscosity: 1.06e-5, soundSpeed: 240 }),
+    source: "NASA Mars Fact Sheet (0.020 kg/m3); speed of sound measured by Perseverance: Maurice et al., Nature 605, 653 (2022); mu: CO2 at 210 K (Sutherland)",
+  }),
+  Object.freeze({
+    id: "titan", values: Object.freeze({ g: 1.35 }),
+    air: Object.freeze({ rho: 5.4, viscosity: 6.3e-6, soundSpeed: 197 }),
+    source: "Huygens probe at the surface, 93.7 K and 1.47 bar: Fulchignoni et al., Nature 438, 785 (2005); mu and a: N2 at 93.7 K",
+  }),
 ]);
 
 /** V0 sqrt(k) must lie in [1 / SPEED_RATIO_LIMIT, SPEED_RATIO_LIMIT]. */

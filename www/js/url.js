@@ -5,7 +5,7 @@ import { localeOf } from "./locale.js";
 import { LOCALES } from "./locales.js";
 
 const LOCALE_CODES = LOCALES.map((l) => l.code);
-import { CHARTS, DEFAULTS, FLAGS, PARAM, PARAM_NAMES, checkValue, parseCharts, parseFlag, parseNumber } from "./params.js";
+import { AIRS, BALL_NAMES, CHARTS, DEFAULTS, FLAGS, PARAM, checkValue, launchParams, parseCharts, parseFlag, parseNumber } from "./params.js";
 
 const MAX_SHOWN = 60; // characters of an ignored parameter's name shown in the alert
 
@@ -51,6 +51,9 @@ export function readUrl(search, text) {
       const v = parseFlag(raw);
       if (v === null) out.ignored.push(text.t("url.flag", { name, default: DEFAULTS[name] ? 1 : 0 }));
       else out.values[name] = v;
+    } else if (name === "air") {
+      if (AIRS.includes(raw)) out.values.air = raw;
+      else out.ignored.push(text.t("url.air", { airs: AIRS.join(", ") }));
     } else if (name === "embed") {
       const v = parseFlag(raw);
       if (v === null) out.ignored.push(text.t("url.embed"));
@@ -65,13 +68,15 @@ export function readUrl(search, text) {
       out.ignored.push(text.t("url.unknown", { name: shortName(name) }));
     }
   }
+  // A ball parameter means ball mode unless ?ball= says otherwise.
+  if (out.values.ball === undefined && BALL_NAMES.some((n) => n in out.values)) out.values.ball = true;
   return out;
 }
 
 /** Query string for a state (only known parameters, in a fixed order). */
 export function queryFor(values, { embed = false, charts = null, locale = null } = {}) {
   const q = new URLSearchParams();
-  for (const name of PARAM_NAMES) q.set(name, String(values[name]));
+  for (const [name, v] of Object.entries(launchParams(values))) q.set(name, String(v));
   for (const name of FLAGS) if (values[name]) q.set(name, "1");
   if (charts && charts.length < CHARTS.length) q.set("charts", charts.join(","));
   if (locale) q.set("locale", locale);
