@@ -104,6 +104,8 @@ const ctx = { viewport: { width: 1280, height: 900 }, deviceScaleFactor: 1, colo
 let s = null; // openPage(): {context, page, problems}
 let seen = { console: 0, page: 0, requests: 0, foreign: 0, dialogs: 0 };
 let crashed = false;
+let navigations = 0; // main-frame document requests since the last action began (a language change, a link)
+let lastSearch = ""; // the query of the widget page after the last action
 const log = [];
 let actionNo = 0;
 let checkpoints = 0;
@@ -122,10 +124,39 @@ async function openAt(path) {
   next.page.on("crash", () => {
     crashed = true;
   });
+  next.page.on("request", (r) => {
+    if (r.isNavigationRequest() && r.frame() === next.page.mainFrame() && /^https?:/.test(r.url())) navigations++;
+  });
   await gotoReady(env, next.page, path);
   if (s) await s.close().catch(() => {});
   s = next;
   seen = { console: 0, page: 0, requests: 0, foreign: 0, dialogs: 0 };
+  await markReady();
+  navigations = 0; // its own first load is not a navigation to wait for
+}
+
+/**
+ * Wait until the document that is not yet marked is ready, and mark it: after a navigation
+ * this waits for the new page (the old one carries the mark), whatever the timing.
+ */
+async function markReady() {
+  await s.page.waitForFunction(() => !window.__fuzzMarked && document.documentElement.dataset.app === "ready", null, { timeout: 20000 });
+  await s.page.evaluate(() => {
+    window.__fuzzMarked = true;
+  });
+  RANGES = await paramRanges();
+}
+
+/** After an action that navigated: wait for the new document; back to the widget if it is another page. */
+async function afterNavigation() {
+  await s.page.waitForFunction(() => !window.__fuzzMarked && document.readyState !== "loading", null, { timeout: 20000 });
+  const here = new URL(s.page.url());
+  const base = new URL(env.baseUrl);
+  if (here.origin !== base.origin || here.pathname !== base.pathname) {
+    note(`   (the page is now ${here.href}: back to the widget at ${lastSearch || "/"})`);
+    await gotoReady(env, s.page, lastSearch);
+  }
+  await markReady();
 }
 
 /** Path and query of the page, relative to BASE_URL. */
@@ -208,7 +239,7 @@ let RANGES = {};
 // ---------------------------------------------------------------- actions
 
 const SLIDERS = "input[type=range][name]";
-const FIELDS = "input[type=text][name]";
+const FIELDS = "input[type=text][name], input[type=number][name]";
 const CLICKABLE = "button, input[type=checkbox], input[type=radio], summary";
 const CHARTS = "canvas[data-chart]";
 
@@ -308,25 +339,17 @@ async function actClick() {
   return `click ${t.label}`;
 }
 
-async function waitForReload(what) {
-  await s.page.waitForLoadState("load", { timeout: 20000 });
-  await s.page.waitForSelector('html[data-app="ready"]', { timeout: 20000 });
-  RANGES = await paramRanges();
-  return what;
-}
-
 async function actSelect() {
   const t = await pickTarget("select");
   if (!t || !t.options.length) return "select: no visible select";
   const value = rnd.pick(t.options);
-  const before = await t.loc.inputValue();
-  if (t.locale && value !== before) {
-    // A new language is a new page (app.js): wait for it.
+  if (t.locale) {
+    // A language (even the same one) is a new page (app.js): the run waits for it.
     await Promise.all([
-      s.page.waitForURL((u) => u.searchParams.get("locale") === value, { timeout: 20000 }),
+      s.page.waitForRequest((r) => r.isNavigationRequest(), { timeout: 10000 }),
       t.loc.selectOption(value, { timeout: 2000 }),
     ]);
-    return waitForReload(`select ${t.label} ${JSON.stringify(value)} (reload)`);
+    return `select ${t.label} ${JSON.stringify(value)} (a new page)`;
   }
   await t.loc.selectOption(value, { timeout: 2000 });
   return `select ${t.label} ${JSON.stringify(value)}`;
@@ -393,7 +416,6 @@ async function actDpr() {
   const problems = newProblems(); // of the page about to be closed
   if (problems.length) return { line: `dpr ${ctx.deviceScaleFactor}`, problems };
   await openAt(path);
-  RANGES = await paramRanges();
   return `dpr ${ctx.deviceScaleFactor} (new context at ${path || "/"})`;
 }
 
@@ -559,7 +581,12 @@ async function checkpoint() {
   const deadline = Date.now() + 5000;
   let res;
   for (;;) {
-    res = await within(15000, pageCheck(), "the checkpoint");
+    try {
+      res = await within(15000, pageCheck(), "the checkpoint");
+    } catch (e) {
+      if (e.hang) throw e;
+      res = { problems: [`the check could not run: ${e.message.split("\n")[0]}`], compared: 0, skipped: [] };
+    }
     const open = res.problems.filter((p) => opts.strict || !KNOWN.some((bug) => bug.match.test(p)));
     if (!open.length || Date.now() > deadline) break;
     await s.page.waitForTimeout(200);
@@ -589,13 +616,14 @@ let exitCode = 0;
 try {
   console.log(`fuzz: seed ${SEED}, ${ACTIONS} actions, a checkpoint every ${EVERY}, against ${env.baseUrl}`);
   await openAt("");
-  RANGES = await paramRanges();
+  lastSearch = new URL(s.page.url()).search;
   note(`#0 open ${env.baseUrl} at 1280x900, dpr 1, light`);
   let problems = await checkpoint();
   if (problems.length) throw Object.assign(new Error("at load"), { problems });
   while (actionNo < ACTIONS) {
     actionNo++;
     const act = rnd.weighted(ACTIONS_TABLE);
+    navigations = 0;
     let line;
     let actionProblems = [];
     try {
@@ -615,14 +643,9 @@ try {
     const name = act.name.replace(/^act/, "");
     counts[name] = (counts[name] || 0) + 1;
     note(`#${actionNo} ${line}`);
-    // Never leave the page: a link followed by accident is undone (not a failure).
-    const here = new URL(s.page.url());
-    const base = new URL(env.baseUrl);
-    if (here.origin !== base.origin || here.pathname !== base.pathname) {
-      note(`   (the page is now ${here.href}: back to the widget)`);
-      await gotoReady(env, s.page, "");
-      RANGES = await paramRanges();
-    }
+    // A new document (the language picker, a link): wait for it; never leave the widget.
+    if (navigations > 0) await within(45000, afterNavigation(), "the new page");
+    lastSearch = new URL(s.page.url()).search;
     problems = [...actionProblems, ...newProblems()];
     if (problems.length) throw Object.assign(new Error(`after action ${actionNo}`), { problems });
     if (actionNo % EVERY === 0 || actionNo === ACTIONS) {
