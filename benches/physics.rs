@@ -16,7 +16,7 @@ mod native {
     use projectile_widget::physics::numeric::{Numeric, Sample};
     use projectile_widget::physics::optimum::Optimum;
     use projectile_widget::physics::sweep::{self, Method, Sweep, SWEEP_POINTS, SWEEP_TOLERANCE};
-    use projectile_widget::physics::{Launch, Trajectory};
+    use projectile_widget::physics::{Launch, Models, Trajectory};
     use projectile_widget::solution::solve;
     use std::f64::consts::FRAC_PI_2;
     use std::hint::black_box;
@@ -91,6 +91,25 @@ mod native {
         });
     }
 
+    /// One `Models::new` (what each widget `set()` solves) at the slow slider
+    /// corner of issue 14 (V0 1, theta0 89.5, k 1e-5: RK4 ran into its
+    /// 200,001-step cap) and at the slider corner with the most RK4 steps
+    /// (`rk4_step_count_is_bounded_on_the_slider_grid`: V0 300, theta0 80,
+    /// k 0.1, g 0.1, h0 1000). Budget: 5 ms.
+    fn corners(c: &mut Criterion) {
+        let slow = Launch::new(1.0, 89.5, 1e-5, 9.81).unwrap();
+        c.bench_function("models_slow_corner", |b| {
+            b.iter(|| Models::new(black_box(&slow)))
+        });
+        let most = Launch::new(300.0, 80.0, 0.1, 0.1)
+            .unwrap()
+            .with_h0(1000.0)
+            .unwrap();
+        c.bench_function("models_most_steps_corner", |b| {
+            b.iter(|| Models::new(black_box(&most)))
+        });
+    }
+
     fn exact(c: &mut Criterion) {
         let l = Launch::figure_4();
         c.bench_function("exact_asymptote", |b| {
@@ -148,7 +167,7 @@ mod native {
             .warm_up_time(Duration::from_secs(1))
             .measurement_time(Duration::from_secs(3))
             .sample_size(30);
-        targets = analytic_trajectory, rk4, exact, sweeps, optimum, solve_full
+        targets = analytic_trajectory, rk4, corners, exact, sweeps, optimum, solve_full
     }
 }
 
