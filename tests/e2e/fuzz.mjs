@@ -159,7 +159,7 @@ async function afterNavigation() {
   await markReady();
 }
 
-/** Path and query of the page, relative to BASE_URL. */
+/** The query of the page (the widget is at BASE_URL itself). */
 function currentPath() {
   const u = new URL(s.page.url());
   return `${u.search}`;
@@ -206,6 +206,7 @@ function targets(selector) {
     const out = [];
     document.querySelectorAll(sel).forEach((el, i) => {
       if (el.disabled || el.closest("[inert], fieldset:disabled") || el.getAttribute("aria-disabled") === "true") return;
+      if (document.fullscreenElement && !document.fullscreenElement.contains(el)) return; // behind the presentation
       const r = el.getBoundingClientRect();
       if (r.width < 1 || r.height < 1) return;
       const st = getComputedStyle(el);
@@ -220,10 +221,13 @@ function targets(selector) {
   }, selector);
 }
 
+let lastTarget = ""; // for the log line of an action that could not be done
+
 async function pickTarget(selector) {
   const list = await targets(selector);
   if (!list.length) return null;
   const t = rnd.pick(list);
+  lastTarget = t.label;
   return { ...t, loc: s.page.locator(selector).nth(t.i) };
 }
 
@@ -626,6 +630,7 @@ try {
     navigations = 0;
     let line;
     let actionProblems = [];
+    lastTarget = "";
     try {
       const out = await within(30000, act(), act.name);
       if (out && typeof out === "object") {
@@ -638,7 +643,8 @@ try {
         throw Object.assign(new Error(`in action ${actionNo}`), { problems: [e.message.split("\n")[0]] });
       }
       // A target that moved, was covered or went away between query and action: not a failure.
-      line = `${act.name}: skipped (${e.message.split("\n")[0].slice(0, 120)})`;
+      const why = e.message.split("\n").filter((l) => l.trim()).slice(0, 1).concat(e.message.split("\n").filter((l) => /intercepts pointer|not stable|not visible|outside of the viewport/.test(l)).slice(-1));
+      line = `${act.name}${lastTarget ? ` ${lastTarget}` : ""}: skipped (${why.map((l) => l.trim().slice(0, 160)).join("; ")})`;
     }
     const name = act.name.replace(/^act/, "");
     counts[name] = (counts[name] || 0) + 1;
