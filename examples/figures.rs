@@ -37,6 +37,7 @@ mod native {
             probe: None,
             style: &out.style,
             text: &out.text,
+            view: None,
         };
         kind.draw(&root, &input).map_err(|e| e.to_string())?;
         println!("wrote {}", path.display());

@@ -118,6 +118,8 @@ pub struct Input<'a> {
     pub kept: &'a [scene::Kept],
     /// The probed point, marked on the trajectory.
     pub probe: Option<&'a Probe>,
+    /// The trajectory chart's zoomed or panned window, if any.
+    pub view: Option<&'a trajectory::View>,
     /// Colours and sizes.
     pub style: &'a Style,
     /// The words.
@@ -267,6 +269,60 @@ pub fn clip_below(points: &[(f64, f64)], floor: f64) -> Vec<(f64, f64)> {
     out
 }
 
+/// The pieces of the polyline `points` inside the box `x` by `y`, each cut
+/// where it crosses the box's edge (Liang-Barsky, segment by segment): what a
+/// zoomed window shows of a curve (plotters draws outside its range otherwise).
+pub fn clip_to_box(points: &[(f64, f64)], x: &Range<f64>, y: &Range<f64>) -> Vec<Vec<(f64, f64)>> {
+    let mut pieces: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut open = false;
+    for w in points.windows(2) {
+        let ((x0, y0), (x1, y1)) = (w[0], w[1]);
+        let (dx, dy) = (x1 - x0, y1 - y0);
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        let mut inside = true;
+        for (p, q) in [
+            (-dx, x0 - x.start),
+            (dx, x.end - x0),
+            (-dy, y0 - y.start),
+            (dy, y.end - y0),
+        ] {
+            if p == 0.0 {
+                if q < 0.0 {
+                    inside = false;
+                }
+            } else {
+                let r = q / p;
+                if p < 0.0 {
+                    t0 = t0.max(r);
+                } else {
+                    t1 = t1.min(r);
+                }
+            }
+        }
+        if !inside || t0 > t1 {
+            open = false;
+            continue;
+        }
+        // The ends themselves where they are inside (x0 + 1 * dx may not be x1).
+        let a = if t0 == 0.0 {
+            w[0]
+        } else {
+            (x0 + t0 * dx, y0 + t0 * dy)
+        };
+        let b = if t1 == 1.0 {
+            w[1]
+        } else {
+            (x0 + t1 * dx, y0 + t1 * dy)
+        };
+        match pieces.last_mut() {
+            Some(piece) if open && t0 == 0.0 => piece.push(b),
+            _ => pieces.push(vec![a, b]),
+        }
+        open = t1 == 1.0;
+    }
+    pieces
+}
+
 /// The chart's axes on `area`: data ranges, label areas sized for the width,
 /// and the mesh with its axis descriptions. Shared by every chart.
 pub fn axes<'a, DB: DrawingBackend + 'a>(
@@ -305,27 +361,32 @@ pub fn axes<'a, DB: DrawingBackend + 'a>(
 pub type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 /// The launch level (a thin line at y = 0) and, from a height (`ground` < 0),
-/// the cliff left of the launch point, filled, and the ground at y = `ground`.
+/// the cliff left of the launch point, filled, and the ground at y = `ground`;
+/// only what lies inside the window `x` by `y`.
 pub fn ground_and_cliff<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
     style: &Style,
-    x: &Range<f64>,
+    (x, y): (&Range<f64>, &Range<f64>),
     ground: f64,
 ) -> DrawResult<DB> {
     let muted = style.muted();
-    chart.draw_series(LineSeries::new(
-        [(x.start, 0.0), (x.end, 0.0)],
-        style.line(muted, 1.0),
-    ))?;
+    for line in clip_to_box(&[(x.start, 0.0), (x.end, 0.0)], x, y) {
+        chart.draw_series(LineSeries::new(line, style.line(muted, 1.0)))?;
+    }
     if ground < 0.0 {
-        chart.draw_series(std::iter::once(Rectangle::new(
-            [(x.start, ground), (0.0, 0.0)],
-            style.grid().filled(),
-        )))?;
-        chart.draw_series(LineSeries::new(
-            [(x.start, 0.0), (0.0, 0.0), (0.0, ground), (x.end, ground)],
-            style.line(muted, 3.0),
-        ))?;
+        if x.start < 0.0 && y.start < 0.0 && y.end > ground {
+            chart.draw_series(std::iter::once(Rectangle::new(
+                [
+                    (x.start, ground.max(y.start)),
+                    (x.end.min(0.0), y.end.min(0.0)),
+                ],
+                style.grid().filled(),
+            )))?;
+        }
+        let edge = [(x.start, 0.0), (0.0, 0.0), (0.0, ground), (x.end, ground)];
+        for line in clip_to_box(&edge, x, y) {
+            chart.draw_series(LineSeries::new(line, style.line(muted, 3.0)))?;
+        }
     }
     Ok(())
 }
@@ -491,4 +552,30 @@ pub fn legend<DB: DrawingBackend>(
         ))?;
     }
     Ok(rest)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_curve_leaving_and_reentering_the_box_is_cut_into_pieces() {
+        // Up through the top edge and back down: two pieces, cut at y = 1.
+        let arch = [(0.0, 0.0), (1.0, 2.0), (2.0, 0.0)];
+        let pieces = clip_to_box(&arch, &(0.0..2.0), &(-1.0..1.0));
+        assert_eq!(
+            pieces,
+            vec![vec![(0.0, 0.0), (0.5, 1.0)], vec![(1.5, 1.0), (2.0, 0.0)]]
+        );
+        // Inside: the points themselves, one piece.
+        let inside = [(0.1, 0.1), (0.2, 0.3), (0.3, 0.2)];
+        assert_eq!(
+            clip_to_box(&inside, &(0.0..1.0), &(0.0..1.0)),
+            vec![inside.to_vec()]
+        );
+        // Outside: nothing; a segment crossing the whole box: its chord.
+        assert!(clip_to_box(&[(5.0, 5.0), (6.0, 6.0)], &(0.0..1.0), &(0.0..1.0)).is_empty());
+        let across = clip_to_box(&[(-1.0, 0.5), (2.0, 0.5)], &(0.0..1.0), &(0.0..1.0));
+        assert_eq!(across, vec![vec![(0.0, 0.5), (1.0, 0.5)]]);
+    }
 }

@@ -40,7 +40,59 @@ impl Frame {
         )
     }
 }
-use super::{axes, clip_below, ground_and_cliff, legend, Swatch, GREEN};
+/// A window of the trajectory chart the reader zoomed or panned to: data ranges
+/// in place of the chart's own. Zooming about a point keeps that point under the
+/// pointer; the span stays between 1e-6 and 20 times the width of the frame it
+/// started from, so no zoom or pan can reach an empty or infinite range.
+#[derive(Debug, Clone, PartialEq)]
+pub struct View {
+    /// x range, m.
+    pub x: Range<f64>,
+    /// y range, m.
+    pub y: Range<f64>,
+}
+
+impl View {
+    /// The span limits relative to the chart's own frame.
+    const MIN_SCALE: f64 = 1e-6;
+    const MAX_SCALE: f64 = 20.0;
+
+    /// `frame`'s window zoomed by `factor` (> 1 zooms in) about pixel (px, py);
+    /// `home` is the chart's own window, which bounds how far it goes.
+    pub fn zoomed(frame: &Frame, home: &View, factor: f64, px: f64, py: f64) -> Option<View> {
+        if !(factor.is_finite() && factor > 0.0 && px.is_finite() && py.is_finite()) {
+            return None;
+        }
+        let (cx, cy) = frame.to_data(px, py);
+        let span = |r: &Range<f64>| r.end - r.start;
+        let limit = |now: f64, home: f64| {
+            (now / factor).clamp(home * Self::MIN_SCALE, home * Self::MAX_SCALE) / now
+        };
+        // One scale for both axes, so a zoom keeps the picture's proportions.
+        let s = limit(span(&frame.x), span(&home.x)).max(limit(span(&frame.y), span(&home.y)));
+        let about = |r: &Range<f64>, c: f64| (c - (c - r.start) * s)..(c + (r.end - c) * s);
+        Some(View {
+            x: about(&frame.x, cx),
+            y: about(&frame.y, cy),
+        })
+    }
+
+    /// `frame`'s window moved by (dpx, dpy) pixels (the picture follows the pointer).
+    pub fn panned(frame: &Frame, dpx: f64, dpy: f64) -> Option<View> {
+        if !(dpx.is_finite() && dpy.is_finite()) {
+            return None;
+        }
+        let (x0, y0) = frame.to_data(0.0, 0.0);
+        let (x1, y1) = frame.to_data(dpx, dpy);
+        let (dx, dy) = (x1 - x0, y1 - y0);
+        Some(View {
+            x: (frame.x.start - dx)..(frame.x.end - dx),
+            y: (frame.y.start - dy)..(frame.y.end - dy),
+        })
+    }
+}
+
+use super::{axes, clip_below, clip_to_box, ground_and_cliff, legend, Swatch, GREEN};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -92,9 +144,11 @@ pub fn draw<DB: DrawingBackend>(
     let y_min = (-depth * y_max.max(0.25 * x_max)).min(lowest - 0.08 * (y_max - lowest));
     // From a height, a strip left of x = 0 shows the cliff's face.
     let x_min = if cliff { -0.04 * x_max } else { 0.0 };
-    let xr = x_min..x_max * 1.06;
-    // Headroom above the apex for the x_as label.
-    let yr = y_min..y_max * 1.15;
+    // Headroom above the apex for the x_as label; a zoomed or panned view instead.
+    let (xr, yr) = match input.view {
+        Some(v) => (v.x.clone(), v.y.clone()),
+        None => (x_min..x_max * 1.06, y_min..y_max * 1.15),
+    };
     let (num, ana, fg, muted) = (
         style.numeric(),
         style.analytic(),
@@ -175,20 +229,33 @@ pub fn draw<DB: DrawingBackend>(
         (text.get("chart.axis.x"), text.get("chart.axis.y")),
     )?;
 
-    ground_and_cliff(&mut chart, style, &xr, ground)?;
+    ground_and_cliff(&mut chart, style, (&xr, &yr), ground)?;
 
     let floor = yr.start;
     let dot = style.px(if narrow { 2.0 } else { 2.5 });
+    // What is drawn of a curve: below the floor cut off or, in a zoomed window,
+    // the pieces inside it; and whether a point (a dot, a marker) is shown.
+    let zoomed = input.view.is_some();
+    let visible = |points: &[(f64, f64)]| -> Vec<Vec<(f64, f64)>> {
+        if zoomed {
+            clip_to_box(points, &xr, &yr)
+        } else {
+            vec![clip_below(points, floor)]
+        }
+    };
+    let shown = |p: &(f64, f64)| p.1 >= floor && (!zoomed || (xr.contains(&p.0) && p.1 <= yr.end));
     // Kept flights, faded, each numbered at its last visible point.
     for (i, k) in kept.iter().enumerate() {
-        let line = clip_below(&k.numeric, floor);
         let pen = ShapeStyle {
             color: faded,
             filled: false,
             stroke_width: style.px(2.0),
         };
-        chart.draw_series(LineSeries::new(line.iter().copied(), pen))?;
-        if let Some(&end) = line.last() {
+        let pieces = visible(&k.numeric);
+        for line in &pieces {
+            chart.draw_series(LineSeries::new(line.iter().copied(), pen))?;
+        }
+        if let Some(&end) = pieces.last().and_then(|l| l.last()) {
             chart.draw_series(std::iter::once(Text::new(
                 (i + 1).to_string(),
                 end,
@@ -197,17 +264,17 @@ pub fn draw<DB: DrawingBackend>(
         }
     }
     for c in &scene.compare {
-        chart.draw_series(LineSeries::new(
-            clip_below(&c.numeric, floor),
-            style.line(muted, 1.5),
-        ))?;
+        for line in visible(&c.numeric) {
+            chart.draw_series(LineSeries::new(line, style.line(muted, 1.5)))?;
+        }
         chart.draw_series(
             c.analytic
                 .iter()
-                .filter(|p| p.1 >= floor)
+                .filter(|p| shown(p))
                 .map(|&p| Circle::new(p, dot, ana.mix(0.8).filled())),
         )?;
-        if let Some(&(x, y)) = c.numeric.iter().max_by(|a, b| a.1.total_cmp(&b.1)) {
+        let top = c.numeric.iter().max_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some(&(x, y)) = top.filter(|p| shown(p)) {
             chart.draw_series(std::iter::once(Text::new(
                 text.fill(
                     "chart.trajectory.compare_angle",
@@ -218,42 +285,43 @@ pub fn draw<DB: DrawingBackend>(
             )))?;
         }
     }
-    if !scene.two_term.is_empty() {
+    for line in visible(&scene.two_term) {
         chart.draw_series(DashedLineSeries::new(
-            clip_below(&scene.two_term, floor),
+            line,
             style.px(7.0),
             style.px(4.0),
             style.line(GREEN, 2.0),
         ))?;
     }
-    if !scene.vacuum.is_empty() {
+    for line in visible(&scene.vacuum) {
         chart.draw_series(DashedLineSeries::new(
-            clip_below(&scene.vacuum, floor),
+            line,
             style.px(6.0),
             style.px(4.0),
             style.line(muted, 1.5),
         ))?;
     }
-    chart.draw_series(LineSeries::new(
-        clip_below(&scene.main.numeric, floor),
-        style.line(num, 2.5),
-    ))?;
+    for line in visible(&scene.main.numeric) {
+        chart.draw_series(LineSeries::new(line, style.line(num, 2.5)))?;
+    }
     chart.draw_series(
         scene
             .main
             .analytic
             .iter()
-            .filter(|p| p.1 >= floor)
+            .filter(|p| shown(p))
             .map(|&p| Circle::new(p, dot, ana.filled())),
     )?;
 
     // The asymptote by (11), labelled with its value.
-    chart.draw_series(DashedLineSeries::new(
-        [(x11, yr.start), (x11, yr.end)],
-        style.px(8.0),
-        style.px(4.0),
-        style.line(style.foreground(), 1.5),
-    ))?;
+    if xr.contains(&x11) {
+        chart.draw_series(DashedLineSeries::new(
+            [(x11, yr.start), (x11, yr.end)],
+            style.px(8.0),
+            style.px(4.0),
+            style.line(style.foreground(), 1.5),
+        ))?;
+    }
     // Labelled beside the line when that clears the apex marker; the legend
     // names it with its value either way.
     {
@@ -263,7 +331,9 @@ pub fn draw<DB: DrawingBackend>(
         let plot_px = chart.plotting_area().dim_in_pixel().0.max(1) as f64;
         let span = xr.end - xr.start;
         let tx = x11 - (tw as f64 + style.px(6.0) as f64) / plot_px * span;
-        let clear = tx > scene.apex.x + 12.0 * style.scale / plot_px * span;
+        let clear = tx > scene.apex.x + 12.0 * style.scale / plot_px * span
+            && tx > xr.start
+            && x11 < xr.end;
         if clear {
             chart.draw_series(std::iter::once(Text::new(
                 label,
@@ -275,17 +345,21 @@ pub fn draw<DB: DrawingBackend>(
 
     // Apex (triangle) and impact (cross), RK4.
     let marker = style.px(6.0) as i32;
-    chart.draw_series(std::iter::once(TriangleMarker::new(
-        (scene.apex.x, scene.apex.y),
-        marker,
-        fg.filled(),
-    )))?;
-    chart.draw_series(std::iter::once(Cross::new(
-        (scene.impact_x, ground),
-        marker,
-        style.line(fg, 2.0),
-    )))?;
-    if let Some(p) = probe {
+    if shown(&(scene.apex.x, scene.apex.y)) {
+        chart.draw_series(std::iter::once(TriangleMarker::new(
+            (scene.apex.x, scene.apex.y),
+            marker,
+            fg.filled(),
+        )))?;
+    }
+    if shown(&(scene.impact_x, ground)) {
+        chart.draw_series(std::iter::once(Cross::new(
+            (scene.impact_x, ground),
+            marker,
+            style.line(fg, 2.0),
+        )))?;
+    }
+    if let Some(p) = probe.filter(|p| shown(&(p.x, p.y))) {
         let r = style.px(7.0);
         chart.draw_series([
             Circle::new((p.x, p.y), r, style.line(fg, 2.0)),
@@ -317,4 +391,58 @@ pub fn nearest_theta(samples: &[Sample], frame: &Frame, px: f64, py: f64) -> Opt
             da.total_cmp(&db)
         })
         .map(|s| s.theta.to_degrees())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn frame() -> Frame {
+        Frame {
+            px: 100..600,
+            py: 50..450,
+            x: 0.0..300.0,
+            y: -50.0..150.0,
+        }
+    }
+
+    fn home() -> View {
+        View {
+            x: 0.0..300.0,
+            y: -50.0..150.0,
+        }
+    }
+
+    #[test]
+    fn zoom_keeps_the_point_under_the_pointer_and_stays_bounded() {
+        let f = frame();
+        let (px, py) = (350.0, 250.0);
+        let before = f.to_data(px, py);
+        let v = View::zoomed(&f, &home(), 2.0, px, py).unwrap();
+        assert!(((v.x.end - v.x.start) - 150.0).abs() < 1e-9);
+        let g = Frame {
+            x: v.x.clone(),
+            y: v.y.clone(),
+            ..f.clone()
+        };
+        let after = g.to_data(px, py);
+        assert!((after.0 - before.0).abs() < 1e-9 && (after.1 - before.1).abs() < 1e-9);
+        // Zooming out stops at 20 times the home span, in at 1e-6 of it.
+        let out = View::zoomed(&f, &home(), 1e-9, px, py).unwrap();
+        assert!(((out.x.end - out.x.start) / 300.0 - 20.0).abs() < 1e-9);
+        let far_in = View::zoomed(&f, &home(), 1e12, px, py).unwrap();
+        assert!(((far_in.x.end - far_in.x.start) / 300.0 - 1e-6).abs() < 1e-12);
+        assert!(View::zoomed(&f, &home(), f64::NAN, px, py).is_none());
+        assert!(View::zoomed(&f, &home(), 2.0, f64::INFINITY, py).is_none());
+    }
+
+    #[test]
+    fn pan_moves_the_picture_with_the_pointer() {
+        let f = frame();
+        // 50 px right is 30 m; 40 px down is 20 m.
+        let v = View::panned(&f, 50.0, 40.0).unwrap();
+        assert!((v.x.start + 30.0).abs() < 1e-9 && (v.x.end - 270.0).abs() < 1e-9);
+        assert!((v.y.start + 30.0).abs() < 1e-9 && (v.y.end - 170.0).abs() < 1e-9);
+        assert!(View::panned(&f, f64::NAN, 0.0).is_none());
+    }
 }

@@ -58,7 +58,7 @@ pub fn draw<DB: DrawingBackend>(
         (xr.clone(), yr.clone()),
         (text.get("chart.axis.x"), text.get("chart.axis.y")),
     )?;
-    ground_and_cliff(&mut chart, style, &xr, ground)?;
+    ground_and_cliff(&mut chart, style, (&xr, &yr), ground)?;
     chart.draw_series(LineSeries::new(path, style.line(line, 2.5)))?;
     let marker = style.px(6.0) as i32;
     chart.draw_series(std::iter::once(TriangleMarker::new(

@@ -25,7 +25,7 @@ mod canvas;
 
 use crate::chart::scene::{Kept, Overlays, Scene, MAX_KEPT};
 use crate::chart::text::Text;
-use crate::chart::trajectory::nearest_theta;
+use crate::chart::trajectory::{nearest_theta, View};
 use crate::chart::{ChartKind, Frame, Input, Style};
 use crate::export::{csv_file_name, trajectory_csv, vacuum_csv, vacuum_csv_name};
 use crate::physics::ball::{isa, resolve, BallError, Given};
@@ -349,6 +349,9 @@ pub struct Widget {
     kept: Vec<Kept>,
     /// A flight with no air (ball mode, rho = 0): drawn in place of the models.
     vacuum: Option<Vacuum>,
+    /// The trajectory chart's zoomed or panned window, and the chart's own
+    /// window when zooming began (which bounds the zoom).
+    view: Option<(View, View)>,
     /// Test hook: fail the next redraw after its first chart.
     #[cfg(feature = "test-hooks")]
     fail_next_draw: bool,
@@ -407,6 +410,7 @@ impl Widget {
             optimum: None,
             kept: Vec::new(),
             vacuum: None,
+            view: None,
             #[cfg(feature = "test-hooks")]
             fail_next_draw: false,
         })
@@ -452,6 +456,9 @@ impl Widget {
             self.overlays,
             std::mem::replace(&mut self.sweep, sweep),
         );
+        if overlays.descent != self.overlays.descent {
+            self.view = None; // the descent view is a window of its own
+        }
         self.overlays = overlays;
         let previous_probe = std::mem::replace(&mut self.probe_theta, probe_theta);
         let previous_vacuum = self.vacuum.take();
@@ -505,6 +512,17 @@ impl Widget {
 }
 
 impl Widget {
+    /// The chart's own window: the one zooming began from, or the frame drawn now.
+    fn home_of(&self, frame: &Frame) -> View {
+        match &self.view {
+            Some((_, home)) => home.clone(),
+            None => View {
+                x: frame.x.clone(),
+                y: frame.y.clone(),
+            },
+        }
+    }
+
     /// Draws every chart, or `only` that one (the probe marker lives on the
     /// trajectory chart: moving it redraws nothing else).
     fn draw(&mut self, only: Option<ChartKind>) -> Result<(), JsValue> {
@@ -523,6 +541,7 @@ impl Widget {
             probe: probed.as_ref(),
             style: &self.style,
             text: &self.text,
+            view: self.view.as_ref().map(|(v, _)| v),
         };
         let charts = self
             .canvases
@@ -604,6 +623,60 @@ impl Widget {
         }
         self.draw(Some(ChartKind::Trajectory))?;
         self.kept_list()
+    }
+
+    /// Zooms the trajectory chart by `factor` (> 1 zooms in) about backing-store
+    /// pixel (px, py), the plot's centre when not given, and redraws it.
+    /// Returns whether the chart is now zoomed or panned.
+    ///
+    /// # Errors
+    /// If the chart cannot be redrawn.
+    pub fn zoom(&mut self, factor: f64, px: Option<f64>, py: Option<f64>) -> Result<bool, JsValue> {
+        let Some(frame) = self.frame.clone() else {
+            return Ok(false);
+        };
+        let home = self.home_of(&frame);
+        let px = px.unwrap_or(f64::from(frame.px.start + frame.px.end) / 2.0);
+        let py = py.unwrap_or(f64::from(frame.py.start + frame.py.end) / 2.0);
+        if let Some(v) = View::zoomed(&frame, &home, factor, px, py) {
+            self.view = Some((v, home));
+            self.draw(Some(ChartKind::Trajectory))?;
+        }
+        Ok(self.view.is_some())
+    }
+
+    /// Moves the trajectory chart's window by (dpx, dpy) backing-store pixels
+    /// (the picture follows the pointer) and redraws it; returns whether the
+    /// chart is now zoomed or panned.
+    ///
+    /// # Errors
+    /// If the chart cannot be redrawn.
+    pub fn pan(&mut self, dpx: f64, dpy: f64) -> Result<bool, JsValue> {
+        let Some(frame) = self.frame.clone() else {
+            return Ok(false);
+        };
+        let home = self.home_of(&frame);
+        if let Some(v) = View::panned(&frame, dpx, dpy) {
+            self.view = Some((v, home));
+            self.draw(Some(ChartKind::Trajectory))?;
+        }
+        Ok(self.view.is_some())
+    }
+
+    /// Back to the chart's own window; redraws the trajectory chart.
+    ///
+    /// # Errors
+    /// If the chart cannot be redrawn.
+    pub fn reset_view(&mut self) -> Result<(), JsValue> {
+        if self.view.take().is_some() {
+            self.draw(Some(ChartKind::Trajectory))?;
+        }
+        Ok(())
+    }
+
+    /// Whether the trajectory chart shows a zoomed or panned window.
+    pub fn zoomed(&self) -> bool {
+        self.view.is_some()
     }
 
     /// Forgets the kept flights and redraws the trajectory.

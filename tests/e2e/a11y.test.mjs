@@ -111,7 +111,8 @@ test("screen-reader text: slider valuetext with units, debounced polite summary,
     "0 metres"]);
   const labels = await page.$$eval("[data-controls] input[type=text]", (els) => els.map((e) => e.labels[0].textContent.replace(/\s+/g, " ").trim()));
   assert.deepEqual(labels, ["Launch speed V0 in m/s", "Launch angle θ0 in degrees", "Drag factor k in s²/m²", "Gravity g in m/s²",
-    "Launch height h0 in m"]);
+    "Launch height h0 in m", "Mass m in kg", "Diameter d in m", "Drag coefficient cd", "Air density ρ in kg/m³",
+    "or altitude (standard atmosphere) in m"]);
   await page.waitForFunction(() => document.querySelector("[data-live]").textContent.includes("293.9"));
   // several quick changes -> one summary after they settle
   await page.focus("[data-controls] input[type=range][name=v0]");

@@ -33,7 +33,8 @@ test("keyboard: ArrowRight on the theta0 slider changes field, readouts, every c
 }));
 
 test("keyboard: Tab reaches every control, with a visible focus ring", () => withPage(env, { path: "" }, async ({ page }) => {
-  const controls = await page.$$eval("[data-controls] input, [data-controls] button", (els) => els.length);
+  // Every control that is shown (the ball's fields appear in ball mode, tested in ball.test.mjs).
+  const controls = await page.$$eval("[data-controls] input, [data-controls] button", (els) => els.filter((e) => e.checkVisibility()).length);
   const seen = new Set();
   for (let i = 0; i < controls + 10; i++) {
     await page.keyboard.press("Tab");

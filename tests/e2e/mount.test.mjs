@@ -100,7 +100,7 @@ test("handle API: get(), set() validates and redraws, destroy() cleans up", () =
     }
     return out;
   });
-  assert.deepEqual(r.getA, { v0: 120, theta0: 45, k: 0.000625, g: 9.81, h0: 0, vacuum: false, compare: false, twoterm: false, descent: false });
+  assert.deepEqual(r.getA, { v0: 120, theta0: 45, k: 0.000625, g: 9.81, h0: 0, vacuum: false, compare: false, twoterm: false, descent: false, ball: false });
   assert.equal(r.getB.k, 0.022);
   assert.equal(r.afterSet.theta0, 60);
   assert.equal(r.afterSet.compare, true);

@@ -301,5 +301,11 @@ export default {
   "live.vacuum": "Keine Luft: Vakuumparabel. Höhe {h} m, Wurfweite {l} m, Flugzeit {t} s.",
   "live.ball": " Aus dem Ball: k = {k} s²/m², Endgeschwindigkeit {vterm} m/s.",
   "desc.vacuum": "Vakuumparabel (keine Luft): Scheitel H = {h} m bei x = {xa} m; landet bei L = {l} m nach {t} s unter {thetad}°.",
-  "desc.noair": "Keine Luft: Dieses Diagramm vergleicht Widerstandsmodelle, die ohne Luft nicht gelten."
+  "desc.noair": "Keine Luft: Dieses Diagramm vergleicht Widerstandsmodelle, die ohne Luft nicht gelten.",
+
+  "zoom.label": "Bahndiagramm zoomen",
+  "zoom.help": "Strg + Mausrad oder Zwei-Finger-Geste zum Zoomen, Ziehen zum Verschieben; auf diesen Schaltflächen + − 0 und die Pfeiltasten",
+  "action.zoom-in": "Vergrößern",
+  "action.zoom-out": "Verkleinern",
+  "action.zoom-reset": "Zoom zurücksetzen"
 };

@@ -302,5 +302,11 @@ export default {
   "live.vacuum": "No air: vacuum parabola. Height {h} m, range {l} m, flight time {t} s.",
   "live.ball": " From the ball: k = {k} s²/m², terminal speed {vterm} m/s.",
   "desc.vacuum": "Vacuum parabola (no air): apex H = {h} m at x = {xa} m; lands at L = {l} m after {t} s at {thetad}°.",
-  "desc.noair": "No air: this chart compares drag models, which do not apply without air."
+  "desc.noair": "No air: this chart compares drag models, which do not apply without air.",
+
+  "zoom.label": "Zoom the trajectory chart",
+  "zoom.help": "Ctrl + wheel or pinch to zoom, drag to pan; on these buttons + − 0 and the arrow keys",
+  "action.zoom-in": "Zoom in",
+  "action.zoom-out": "Zoom out",
+  "action.zoom-reset": "Reset zoom"
 };

@@ -301,5 +301,11 @@ export default {
   "live.vacuum": "Sin aire: parábola del vacío. Altura {h} m, alcance {l} m, tiempo de vuelo {t} s.",
   "live.ball": " Según la pelota: k = {k} s²/m², velocidad límite {vterm} m/s.",
   "desc.vacuum": "Parábola del vacío (sin aire): vértice H = {h} m en x = {xa} m; cae en L = {l} m tras {t} s con {thetad}°.",
-  "desc.noair": "Sin aire: este gráfico compara modelos con arrastre, que no se aplican sin aire."
+  "desc.noair": "Sin aire: este gráfico compara modelos con arrastre, que no se aplican sin aire.",
+
+  "zoom.label": "Zoom del gráfico de la trayectoria",
+  "zoom.help": "Ctrl + rueda o pellizco para ampliar, arrastrar para desplazar; en estos botones + − 0 y las flechas",
+  "action.zoom-in": "Acercar",
+  "action.zoom-out": "Alejar",
+  "action.zoom-reset": "Restablecer zoom"
 };

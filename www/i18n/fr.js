@@ -302,5 +302,11 @@ export default {
   "live.vacuum": "Pas d’air : parabole du vide. Hauteur {h} m, portée {l} m, durée de vol {t} s.",
   "live.ball": " D’après la balle : k = {k} s²/m², vitesse limite {vterm} m/s.",
   "desc.vacuum": "Parabole du vide (pas d’air) : sommet H = {h} m à x = {xa} m ; impact à L = {l} m après {t} s sous {thetad}°.",
-  "desc.noair": "Pas d’air : ce graphique compare des modèles de traînée, qui ne s’appliquent pas sans air."
+  "desc.noair": "Pas d’air : ce graphique compare des modèles de traînée, qui ne s’appliquent pas sans air.",
+
+  "zoom.label": "Zoomer le graphique de trajectoire",
+  "zoom.help": "Ctrl + molette ou pincement pour zoomer, glisser pour déplacer ; sur ces boutons + − 0 et les flèches",
+  "action.zoom-in": "Zoom avant",
+  "action.zoom-out": "Zoom arrière",
+  "action.zoom-reset": "Réinitialiser le zoom"
 };

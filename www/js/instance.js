@@ -16,6 +16,7 @@ import { liveSummary, updateDescriptions, updateReadouts, updateTable } from "./
 import { Surface } from "./surface.js";
 import { english, loadText } from "./text.js";
 import { ensureStylesheet, loadWasm } from "./wasm.js";
+import { Zoom } from "./zoom.js";
 
 /** The parameters and flags of a state, as get() returns them (and set() takes back). */
 export const stateOf = (s) => ({
@@ -103,6 +104,8 @@ export class Instance {
     });
     this.presentation.wire();
     this.flight.wire(this.canvases.trajectory);
+    this.zoom = new Zoom(scope, widget, () => this.flight.redraw());
+    this.zoom.wire(this.canvases.trajectory); // before the probe: a pan stops the probe reading
     this.probe.wire(this.canvases.trajectory);
     for (const p of this.pending.values()) this.showProblem(p);
     this.pending.clear();
@@ -254,6 +257,7 @@ export class Instance {
     updateDescriptions(scope, text, this.charts, r, r && r.params ? r.params : params, this.state);
     this.controls.syncPresets();
     this.controls.syncBall(r);
+    this.zoom.sync();
     this.probe.relaunch(params.theta0);
     this.flight.relaunch();
     updateTable(scope, text, this.widget);

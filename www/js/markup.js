@@ -119,12 +119,22 @@ function keptMarkup(text) {
         </div>`;
 }
 
+/** The trajectory chart's zoom: −, +, reset; the keys + − 0 and the arrows on the group. */
+function zoomMarkup(text) {
+  return `<span class="zoom" role="group" data-zoom aria-label="${text.html("zoom.label")}" title="${text.html("zoom.help")}">
+              <button type="button" class="small" data-action="zoom-out" aria-label="${text.html("action.zoom-out")}">−</button>
+              <button type="button" class="small" data-action="zoom-in" aria-label="${text.html("action.zoom-in")}">+</button>
+              <button type="button" class="small" data-action="zoom-reset" disabled>${text.html("action.zoom-reset")}</button>
+            </span>`;
+}
+
 function chartMarkup(id, name, text) {
   return `
       <figure class="chart" data-figure="${name}" aria-labelledby="${id(`${name}-heading`)}">
         <div class="chart-head">
           <h3 id="${id(`${name}-heading`)}">${text.html(`chart.${name}.title`)}</h3>
           <span class="chart-actions">
+            ${name === "trajectory" ? zoomMarkup(text) : ""}
             ${name === "trajectory" ? `<button type="button" class="small" data-action="fullscreen" aria-pressed="false">${text.html("action.fullscreen")}</button>` : ""}
             <button type="button" class="small" data-action="export-png" data-target="${name}" aria-label="${text.html("action.export-png.aria", { chart: text.t(`chart.${name}.name`) })}">${text.html("action.export-png")}</button>
           </span>
