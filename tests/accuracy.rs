@@ -422,18 +422,11 @@ fn rk4_step_count_is_bounded_on_the_slider_grid() {
 
 /// The analytic model's worst relative errors (x_as, H, L, T) against exact,
 /// and where each is (V0 sqrt k, theta0), over launches from the ground.
-///
-/// KNOWN BUG (issue 14 item 6, found by this map; physics/analytic.rs): at
-/// theta0 = 88 deg exactly, theta1 = -theta0/2 - 45 deg = -89 deg is the third
-/// fitting angle of (9), the f3 fit is degenerate, and (11), L and T are NaN
-/// for every V0, k and g (a slider position: 0.5 deg steps). Those launches
-/// are skipped here and counted, and nothing else may be non-finite.
+/// (theta0 = 88 deg, where (9) as printed is 0/0, is included: see
+/// `theta0_88_deg_where_9_is_0_over_0_is_finite_and_continuous`.)
 fn analytic_worst(launches: &[Launch]) -> [(f64, f64, f64); 4] {
     let mut worst = [(0.0f64, 0.0, 0.0); 4];
     for l in launches {
-        if l.theta0_deg() == 88.0 {
-            continue;
-        }
         let (a, e) = (Analytic::new(l), Exact::new(l));
         let (ai, ei) = (a.impact(), e.impact());
         let errs = [
@@ -580,5 +573,71 @@ fn claims_hold_over_the_accepted_speed_ratios_and_theta0_1e_4_to_89_999() {
     );
     for (v, bound) in worst[1..].iter().zip([0.018, 0.009, 0.006, 0.008]) {
         assert!(*v < bound, "{worst:?}");
+    }
+}
+
+/// At theta0 = 88 deg, theta1 = -89 deg is (9)'s own end point and (9) as
+/// printed is 0/0 (it was NaN for every V0, k, g: found by the dense map).
+/// `analytic::betas` evaluates beta2 as an integral near there: it agrees with
+/// (9) where (9) still has its digits, and the model is continuous across 88.
+#[test]
+fn theta0_88_deg_where_9_is_0_over_0_is_finite_and_continuous() {
+    use projectile_widget::physics::analytic::betas;
+    let t89 = 89f64.to_radians();
+    let printed = |theta1: f64| {
+        let (tan89, f89) = (t89.tan(), projectile_widget::physics::drag::f(t89));
+        let (c1, u1, f1) = (
+            theta1.cos(),
+            theta1.tan(),
+            projectile_widget::physics::drag::f(theta1),
+        );
+        let sum = u1 + tan89;
+        ((f1 + f89) * c1 - 2.0 * sum) / (sum * sum * c1)
+    };
+    // Inside the integral's region (theta1 > -90 deg: d > -1 deg), against (9)
+    // where (9) still has its digits.
+    for d in [0.0499, 0.02, -0.01, -0.017] {
+        let (_, _, b2) = betas(-t89 + d);
+        assert!(
+            rel(b2, printed(-t89 + d)) < 1e-10,
+            "d {d}: {b2} vs {}",
+            printed(-t89 + d)
+        );
+    }
+    // At -89 deg: the osculating parabola, beta2 = -sin(theta1).
+    let (b0, b1, b2) = betas(-t89);
+    assert!(b0.is_finite() && b1.is_finite());
+    assert!(rel(b2, (t89).sin()) < 1e-12, "{b2}");
+    for (v0, k) in [
+        (120.0, 0.000625),
+        (22.29, 0.000625),
+        (70.0, 0.002),
+        (5.0, 0.1),
+    ] {
+        let at = |th: f64| {
+            let l = Launch::new(v0, th, k, 9.81).unwrap();
+            let a = Analytic::new(&l);
+            (a.asymptote_11(), a.impact().x, a.impact().t, Exact::new(&l))
+        };
+        let (x, l, t, e) = at(88.0);
+        assert!(
+            x.is_finite() && l.is_finite() && t.is_finite(),
+            "v0 {v0} k {k}"
+        );
+        assert!(
+            rel(x, e.asymptote()) < 0.02
+                && rel(l, e.impact().x) < 0.006
+                && rel(t, e.impact().t) < 0.007
+        );
+        // Continuous: the value at 88 is the mean of its neighbours 1e-4 deg
+        // away (a jump or a kink there would show at far more than 1e-9).
+        let (xa, la, ta, _) = at(87.9999);
+        let (xb, lb, tb, _) = at(88.0001);
+        for (mid, a, b) in [(x, xa, xb), (l, la, lb), (t, ta, tb)] {
+            assert!(
+                rel(mid, (a + b) / 2.0) < 1e-9,
+                "v0 {v0} k {k}: {a} {mid} {b}"
+            );
+        }
     }
 }

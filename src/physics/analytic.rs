@@ -185,14 +185,40 @@ pub fn alphas(theta0: f64) -> (f64, f64) {
     (alpha1, alpha2)
 }
 
+/// Below this distance (rad) of theta1 from -89 deg, beta2 is evaluated as an
+/// integral instead of by (9) (see [`betas`]).
+const NEAR_89: f64 = 0.05;
+
 /// beta0, beta1, beta2 of (9) for a given theta1 (radians).
+///
+/// (9) is 0/0 at theta1 = -89 deg (theta0 = 88 deg: f3's end point is then
+/// theta1 itself) and loses digits near it. With u = tan(theta), F(u) = f(theta),
+/// F'(u) = 2 sqrt(1 + u^2) and s = u* - u1 (u* = tan(-89 deg)), (9) reads
+///
+/// ```text
+/// beta2 = (F(u1) - F(u*) - F'(u1)(u1 - u*)) / s^2
+///       = -int_0^1 2 tau (2 u1 + s tau) / (sqrt(1 + (u1 + s tau)^2) + sqrt(1 + u1^2)) dtau
+/// ```
+///
+/// which has no cancellation and tends to -sin(theta1) (the osculating
+/// parabola) as s -> 0; within [`NEAR_89`] of -89 deg it is used instead.
 pub fn betas(theta1: f64) -> (f64, f64, f64) {
     let t89 = 89f64.to_radians();
     let (tan89, f89) = (t89.tan(), f(t89));
     let (s1, c1) = theta1.sin_cos();
     let (u1, f1) = (theta1.tan(), f(theta1));
     let sum = u1 + tan89;
-    let beta2 = ((f1 + f89) * c1 - 2.0 * sum) / (sum * sum * c1);
+    let beta2 = if (theta1 + t89).abs() < NEAR_89 {
+        let s = -tan89 - u1;
+        let r1 = (1.0 + u1 * u1).sqrt();
+        let integrand = |tau: f64| {
+            let v = u1 + s * tau;
+            2.0 * tau * (2.0 * u1 + s * tau) / ((1.0 + v * v).sqrt() + r1)
+        };
+        -super::quadrature::integrate(integrand, 0.0, 1.0, 0.0, 1e-15, 50).value
+    } else {
+        ((f1 + f89) * c1 - 2.0 * sum) / (sum * sum * c1)
+    };
     let beta1 = 2.0 * (1.0 + beta2 * s1) / c1;
     let beta0 = f1 - beta1 * u1 + beta2 * u1 * u1;
     (beta0, beta1, beta2)
