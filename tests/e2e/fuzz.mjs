@@ -15,7 +15,7 @@
 // crash (the recording of openPage() in lib.mjs). At every checkpoint (every `--every`
 // actions, and after the last) once the page has settled: every [data-readout] equals the
 // page's own formatting (format.js readoutText, text.js num) of solve() (widget.js) for the
-// launch in the URL (the last valid state); the live region is the summary of that result;
+// launch in the URL (the last valid state), and none is a dash (a NaN or missing value); the live region is the summary of that result;
 // no NaN, Infinity, undefined, inf, null or [object on the page (text, aria-valuetext,
 // aria-label, title; typed field values are not text); every visible chart canvas has more
 // than one colour and a backing store of round(CSS size x devicePixelRatio); a text field
@@ -482,6 +482,7 @@ function pageCheck() {
         const want = text.num(fmt.readoutText(key, r, launch.k));
         compared++;
         if (el.textContent !== want) problems.push(`readout ${key}: page ${JSON.stringify(el.textContent)}, solve() ${JSON.stringify(want)}`);
+        else if (want === fmt.DASH) problems.push(`readout ${key} is empty (${fmt.DASH}): solve() gives ${JSON.stringify(fmt.getPath(r, key))} for ${JSON.stringify(launch)}`);
       }
       const live = document.querySelector("[data-live]");
       const summary = text.num(readouts.liveSummary(text, r));
