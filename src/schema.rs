@@ -180,8 +180,11 @@ pub const SPECS: [Spec; Param::COUNT] = [
         log: false,
         step: 0.5,
         domain: Interval::open(0.0, 90.0),
-        // Within 1e-6 deg of 0 or 90, alpha1, alpha2 and the RK4 apex lose every digit.
-        supported: Interval::closed(1e-6, 89.999999),
+        // Where every accuracy claim holds (tests/accuracy.rs,
+        // claims_hold_over_the_accepted_speed_ratios_and_theta0_1e_4_to_89_999):
+        // below 1e-4 deg the analytic T loses digits (9.6 % at 2e-6 deg), above
+        // 89.999 deg RK4 and the analytic x_as part from exact by up to 1e-3.
+        supported: Interval::closed(1e-4, 89.999),
     },
     Spec {
         param: Param::K,

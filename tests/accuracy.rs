@@ -531,10 +531,11 @@ fn analytic_error_dense_map_over_the_sliders() {
 /// only scale lengths and times, as the dense map checks). Here RK4 stays
 /// within 1e-6 of exact and the analytic errors within x_as 1.8 %, H 0.9 %,
 /// L 0.6 %, T 0.8 % (T grows past the sliders' 0.68 % with V0 sqrt(k): 0.77 %
-/// near 1e3). Outside, inside today's accepted theta0 [1e-6, 89.999999], they
-/// do not hold: below 1e-4 deg the analytic T loses digits (9.6 % at V0 sqrt k
-/// 1e-4, theta0 2e-6), above 89.999 deg RK4 and the analytic x_as and L both
-/// part from exact by up to 1e-3 (at V0 sqrt k 1e3, theta0 89.999998).
+/// near 1e3). Beyond, they do not hold: below 1e-4 deg the analytic T loses
+/// digits (9.6 % at V0 sqrt k 1e-4, theta0 2e-6), above 89.999 deg RK4 and the
+/// analytic x_as and L both part from exact by up to 1e-3 (at V0 sqrt k 1e3,
+/// theta0 89.999998). So `Launch::new` accepts theta0 in [1e-4, 89.999] only
+/// (schema `supported`): every launch it accepts is one these claims cover.
 #[test]
 fn claims_hold_over_the_accepted_speed_ratios_and_theta0_1e_4_to_89_999() {
     let k: f64 = 0.000625;

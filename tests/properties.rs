@@ -357,13 +357,13 @@ fn solve_is_finite_on_the_accuracy_grid_corners() {
     }
 }
 
-/// `Launch::new` accepts theta0 in [1e-6, 89.999999] deg, V0 sqrt(k) in
+/// `Launch::new` accepts theta0 in [1e-4, 89.999] deg, V0 sqrt(k) in
 /// [1e-4, 1e4] and k, g in [1e-50, 1e50] (outside, a typed
 /// `ParamError::Unsupported`): every corner of that box solves to finite
 /// numbers, and just outside it is an error, not NaN.
 #[test]
 fn solve_is_finite_at_every_corner_of_the_accepted_range() {
-    for theta0 in [1e-6, 89.999_999] {
+    for theta0 in [1e-4, 89.999] {
         for ratio in [1e-4, 1e4] {
             for (k, g) in [
                 (1e-50, 1e-50),

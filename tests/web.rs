@@ -214,7 +214,7 @@ fn errors_carry_param_reason_value_and_range() {
         get(&e, "reason").as_string().as_deref(),
         Some("unsupported")
     );
-    assert_eq!(num(&e, "min"), 1e-6);
+    assert_eq!(num(&e, "min"), 1e-4);
 
     let e = solve(obj(&[("v0", 120.0.into()), ("theta0", 45.0.into())])).expect_err("k missing");
     assert_eq!(get(&e, "param").as_string().as_deref(), Some("k"));

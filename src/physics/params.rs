@@ -409,7 +409,7 @@ mod tests {
             ),
             (
                 Launch::new(120.0, 1e-7, 0.000625, 9.81),
-                "theta0 = 1e-7 is outside the supported range: [1e-6, 89.999999] degrees",
+                "theta0 = 1e-7 is outside the supported range: [0.0001, 89.999] degrees",
             ),
             (
                 Launch::new(120.0, 45.0, 0.000625, 1e51),

@@ -64,8 +64,8 @@ test("problemText words every problem, naming the parameter, its value and its r
     "theta0 must be in (0, 90) degrees, got 95");
   assert.equal(t({ param: "v0", reason: "out-of-range", value: -5, min: 0, max: Infinity, minOpen: true, maxOpen: true }),
     "v0 must be > 0 m/s, got -5");
-  assert.equal(t({ param: "theta0", reason: "unsupported", value: 1e-7, min: 1e-6, max: 89.999999, minOpen: false, maxOpen: false }),
-    "theta0 = 1e-7 is outside the supported range [0.000001, 89.999999] degrees");
+  assert.equal(t({ param: "theta0", reason: "unsupported", value: 1e-7, min: 1e-4, max: 89.999, minOpen: false, maxOpen: false }),
+    "theta0 = 1e-7 is outside the supported range [0.0001, 89.999] degrees");
   assert.equal(t({ param: "h0", reason: "out-of-range", value: -1, min: 0, max: Infinity, minOpen: false, maxOpen: true }),
     "h0 must be >= 0 m, got -1");
   assert.equal(t(checkValue("h0", 2000)), "h0 must be between 0 and 1000 m, got 2000.");

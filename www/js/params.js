@@ -89,7 +89,7 @@ export function problemOf(error) {
 }
 
 /**
- * "(0, 90)" or "[0.000001, 89.999999]": every digit of the bounds (89.999999 is not 90).
+ * "(0, 90)" or "[0.0001, 89.999]": every digit of the bounds (89.999 is not 90).
  * Where numbers take a decimal comma the bounds are parted by "; ".
  */
 function intervalText(p, text) {

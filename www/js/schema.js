@@ -15,7 +15,7 @@ export const PARAMS = Object.freeze([
     name: "theta0", symbol: "θ0", unit: "deg", default: 45, required: true, log: false, step: 0.5,
     page: Object.freeze({ min: 0.5, max: 89.5, minOpen: false, maxOpen: false }),
     domain: Object.freeze({ min: 0, max: 90, minOpen: true, maxOpen: true }),
-    supported: Object.freeze({ min: 1e-6, max: 89.999999, minOpen: false, maxOpen: false }),
+    supported: Object.freeze({ min: 0.0001, max: 89.999, minOpen: false, maxOpen: false }),
   }),
   Object.freeze({
     name: "k", symbol: "k", unit: "s^2/m^2", default: 0.000625, required: true, log: true, step: 0.01,
