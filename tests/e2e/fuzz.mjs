@@ -455,12 +455,16 @@ function pageCheck() {
 
     // The launch in the URL: the last valid state.
     const q = new URLSearchParams(location.search);
+    // Read the page's own way (url.js readUrl; params.js launchParams where the page has it,
+    // e.g. a ball in place of k), else {v0, theta0, k, g, h0}.
+    const { readUrl } = await imp("js/url.js");
+    const urlState = { ...api.DEFAULTS, ...readUrl(location.search, text).values };
     const launch = {};
-    for (const n of api.PARAM_NAMES) {
-      const raw = q.get(n);
-      const v = raw === null ? NaN : Number(raw);
-      if (!Number.isFinite(v)) problems.push(`the URL has no valid ${n} (${JSON.stringify(raw)})`);
-      launch[n] = Number.isFinite(v) ? v : api.DEFAULTS[n];
+    if (typeof params.launchParams === "function") Object.assign(launch, params.launchParams(urlState));
+    else for (const n of api.PARAM_NAMES) launch[n] = urlState[n];
+    for (const [n, v] of Object.entries(launch)) {
+      if (params.PARAM[n] && !q.has(n)) problems.push(`the URL has no ${n}`);
+      if (params.PARAM[n] && !Number.isFinite(v)) problems.push(`the URL has no valid ${n} (${JSON.stringify(q.get(n))})`);
     }
     let r = null;
     try {
@@ -475,6 +479,10 @@ function pageCheck() {
     if (r) {
       for (const el of document.querySelectorAll("[data-readout]")) {
         const key = el.dataset.readout;
+        if (key === "vterm" && !("k" in launch)) {
+          skipped.push(key); // k is the ball's, not a parameter
+          continue;
+        }
         if (key !== "vterm" && !/^asymptote\.\w+\.error$/.test(key) && fmt.getPath(r, key) === undefined) {
           skipped.push(key); // not a solve() readout (the flight's clock)
           continue;
@@ -535,19 +543,22 @@ function pageCheck() {
       if (colours < 2) problems.push(`canvas ${c.dataset.chart} is blank (one colour, rgba ${[...data.slice(0, 4)].join(",")})`);
     }
 
-    // Text fields and their inline errors.
+    // Text fields and their inline errors, against the URL (parameters beyond solve()'s,
+    // such as a mode's, only when the URL holds them).
+    const state = { ...launch };
+    for (const n of Object.keys(params.PARAM)) if (!(n in state) && q.has(n) && Number.isFinite(Number(q.get(n)))) state[n] = Number(q.get(n));
     for (const f of root.querySelectorAll("input[type=text][name]")) {
       const name = f.name;
-      if (!params.PARAM[name]) continue;
+      if (!params.PARAM[name] || !(name in state)) continue;
       const invalid = f.getAttribute("aria-invalid") === "true";
       const box = root.querySelector(`[data-error="${name}"]`);
       const boxShown = Boolean(box && !box.hidden && box.textContent.trim());
-      const canonical = text.num(fmt.fmtPlain(launch[name]));
+      const canonical = text.num(fmt.fmtPlain(state[name]));
       const value = params.parseNumber(f.value, text.decimal);
       if (invalid && !boxShown) problems.push(`field ${name} is marked invalid but no message is shown`);
       if (!invalid && box && !box.hidden) problems.push(`the error beside ${name} is shown (${JSON.stringify(box.textContent)}) but the field is not marked invalid`);
-      if (!invalid && value !== launch[name] && f.value !== canonical) {
-        problems.push(`field ${name} shows ${JSON.stringify(f.value)} without an error, but the state (URL) is ${launch[name]}`);
+      if (!invalid && value !== state[name] && f.value !== canonical) {
+        problems.push(`field ${name} shows ${JSON.stringify(f.value)} without an error, but the state (URL) is ${state[name]}`);
       }
       if (invalid && f.value === canonical && document.activeElement !== f) {
         problems.push(`stale error beside ${name}: the field shows the current value ${JSON.stringify(f.value)} under ${JSON.stringify(box && box.textContent)}`);
