@@ -204,3 +204,14 @@ test("errors thrown by the widget show in the alert area; the last valid state s
   await page.waitForFunction(() => document.querySelector('[data-readout="asymptote.analytic"]').textContent === "100.0");
   assert.equal(await alert.isVisible(), false);
 }));
+
+test("an inline error goes once another control rewrites its field with the valid value (found by the fuzz, seed 1)", () => withPage(env, { path: "" }, async ({ page }) => {
+  await page.fill("input[type=text][name=h0]", "-1000");
+  await page.waitForSelector('[data-error="h0"]:not([hidden])');
+  await page.focus("input[type=range][name=v0]");
+  await page.keyboard.press("ArrowRight");
+  await page.waitForFunction(() => document.querySelector("input[type=text][name=v0]").value === "121");
+  assert.equal(await page.inputValue("input[type=text][name=h0]"), "0");
+  assert.equal(await page.isVisible('[data-error="h0"]'), false);
+  assert.equal(await page.getAttribute("input[type=text][name=h0]", "aria-invalid"), null);
+}));

@@ -38,12 +38,8 @@ const USAGE = "usage: BASE_URL=… node tests/e2e/fuzz.mjs [--seed N] [--actions
  * stays green until the fix lands. --strict fails on them too. Delete an entry with its fix.
  */
 const KNOWN = [
-  {
-    id: "stale-field-error",
-    match: /^stale error beside /,
-    what: "an inline error stays beside a field after another control rewrote the field with the current valid value " +
-      "(controls.js sync() rewrites every field, but only the changed parameter's message is cleared)",
-  },
+  // (stale-field-error, found with --seed 1: fixed in controls.js sync(), which now clears a
+  // field's error when it rewrites the field with the valid value)
 ];
 
 const { values: opts } = parseArgs({

@@ -44,7 +44,11 @@ export class Controls {
     const { scope, state } = this;
     for (const name of PARAM_NAMES) {
       const field = scope.numberField(name);
-      if (field !== skipField) field.value = this.text.num(fmtPlain(state[name]));
+      if (field !== skipField) {
+        // The field now shows the valid value: an error about what was typed before goes too.
+        field.value = this.text.num(fmtPlain(state[name]));
+        this.messages.field(name, null);
+      }
       const s = scope.slider(name);
       s.value = String(sliderValueOf(name, state[name]));
       s.setAttribute("aria-valuetext", this.valueText(name, state[name]));
@@ -53,7 +57,10 @@ export class Controls {
     for (const name of BALL_NAMES) {
       const field = scope.numberField(name);
       const v = state[name];
-      if (field !== skipField) field.value = typeof v === "number" ? this.text.num(fmtPlain(v)) : "";
+      if (field !== skipField) {
+        field.value = typeof v === "number" ? this.text.num(fmtPlain(v)) : "";
+        this.messages.field(name, null);
+      }
     }
     scope.$("[data-ball-fields]").hidden = !state.ball;
     // In ball mode k is the ball's: shown (clamped on the slider), not set.

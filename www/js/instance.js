@@ -10,7 +10,7 @@ import { KeptFlights } from "./kept.js";
 import { widgetMarkup } from "./markup.js";
 import { Messages } from "./messages.js";
 import { DEFAULTS, FLAGS, PARAM, launchParams } from "./params.js";
-import { PRESENT_SCALE, Presentation } from "./present.js";
+import { Presentation, presentScale } from "./present.js";
 import { Probe } from "./probe.js";
 import { liveSummary, updateDescriptions, updateReadouts, updateTable } from "./readouts.js";
 import { Surface } from "./surface.js";
@@ -37,7 +37,7 @@ export class Instance {
     this.widget = null;
     this.controls = null;
     this.paramsDirty = true;
-    this.scale = 1; // the charts' type scale: PRESENT_SCALE while presenting
+    this.scale = 1; // the charts' type scale: presentScale() while presenting
     this.ready = new Promise((ok) => {
       this.readyResolve = ok;
     });
@@ -185,7 +185,7 @@ export class Instance {
 
   frame(resized) {
     if (!this.widget) return;
-    const scale = this.presentation && this.presentation.presenting ? PRESENT_SCALE : 1;
+    const scale = this.presentation && this.presentation.presenting ? presentScale(this.root.clientWidth) : 1;
     if (resized || scale !== this.scale) this.widget.set_pixel_ratio(this.surface.pixelRatio * scale);
     if (scale !== this.scale) {
       this.scale = scale;

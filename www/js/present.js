@@ -2,8 +2,18 @@
 // the controls and the key readouts (widget.css), and the charts' type and lines 1.6x
 // larger, to read from the back of a room. Escape (the browser's, or ours) leaves it.
 
-/** How much larger the charts draw their text and lines while presenting. */
+/** How much larger the charts draw their text and lines while presenting on a wide screen. */
 export const PRESENT_SCALE = 1.6;
+
+/**
+ * The charts' type scale while presenting on a screen `width` CSS px wide: 1.6 on a
+ * projector, less on a narrow screen, where larger type would leave no room to plot.
+ */
+export function presentScale(width) {
+  if (width >= 1000) return PRESENT_SCALE;
+  if (width >= 700) return 1.3;
+  return 1;
+}
 
 export class Presentation {
   /** `changed(presenting)` is called whenever full screen starts or ends. */
