@@ -177,6 +177,24 @@ impl Numeric {
     /// Integrates with step fraction `eps`; `keep_samples = false` stores only
     /// the events and the asymptote (for sweeps).
     pub fn solve_with(launch: &Launch, eps: f64, keep_samples: bool) -> Self {
+        Self::integrate(launch, eps, EVENT_FRACTION, keep_samples)
+    }
+
+    /// Integrates with every step `factor` times the default one: the step
+    /// fraction [`STEP_FRACTION`] and the cap before the impact
+    /// ([`EVENT_FRACTION`]) both scaled, stopping as [`Numeric::solve`] does.
+    /// `factor = 1` is [`Numeric::solve`] without the samples. For the
+    /// work-precision diagram of `benches/physics.rs`.
+    pub fn solve_with_step(launch: &Launch, factor: f64) -> Self {
+        Self::integrate(
+            launch,
+            factor * STEP_FRACTION,
+            factor * EVENT_FRACTION,
+            false,
+        )
+    }
+
+    fn integrate(launch: &Launch, eps: f64, event_fraction: f64, keep_samples: bool) -> Self {
         let sys = System {
             g: launch.g(),
             k: launch.k(),
@@ -211,7 +229,7 @@ impl Numeric {
         // shot's apex and impact fall in different steps.
         let time_scale = (launch.v0() * launch.theta0().sin() / launch.g())
             .max((2.0 * launch.h0() / launch.g()).sqrt());
-        let event_cap = EVENT_FRACTION * time_scale;
+        let event_cap = event_fraction * time_scale;
         for _ in 0..MAX_STEPS {
             let mut h = eps * s.v / (sys.g * (1.0 + sys.k * s.v * s.v));
             if impact.is_none() {
