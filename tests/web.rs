@@ -327,3 +327,30 @@ fn a_failed_draw_rolls_back_to_the_last_drawing() {
     w.set(launch(80.0, 30.0)).expect("draws");
     assert!(pixels(&canvases[0]) != before[0]);
 }
+
+/// A panic inside a draw (a bug in a chart) is a trap in wasm: the call ends in a
+/// `WebAssembly.RuntimeError` whose message is "unreachable", which is what the
+/// page (`www/js/wasm.js`) takes as the sign to drop this instance and start a
+/// fresh one. The set() is called through JS so that the test sees the trap
+/// instead of ending with it.
+#[cfg(feature = "test-hooks")]
+#[wasm_bindgen_test]
+fn a_panic_inside_a_draw_traps_with_unreachable() {
+    use wasm_bindgen::closure::Closure;
+    let (mut w, _canvases) = widget_with_every_chart();
+    w.set(launch(120.0, 45.0)).expect("draws");
+    let call = Closure::once_into_js(move || {
+        w.panic_next_draw();
+        let _ = w.set(launch(80.0, 30.0));
+    });
+    let trampoline =
+        js_sys::Function::new_with_args("f", "try { f(); return null; } catch (e) { return e; }");
+    let e = trampoline
+        .call1(&JsValue::NULL, &call)
+        .expect("the trampoline returns");
+    assert!(
+        e.is_instance_of::<js_sys::WebAssembly::RuntimeError>(),
+        "a trap, not a thrown error: {e:?}"
+    );
+    assert!(message(e).contains("unreachable"));
+}

@@ -355,6 +355,10 @@ pub struct Widget {
     /// Test hook: fail the next redraw after its first chart.
     #[cfg(feature = "test-hooks")]
     fail_next_draw: bool,
+    /// Test hook: panic in the next redraw after its first chart (a trap: the
+    /// page must drop this wasm instance and start a fresh one).
+    #[cfg(feature = "test-hooks")]
+    panic_next_draw: bool,
 }
 
 /// The charts' words from the page's catalog (the page merges English under a
@@ -413,6 +417,8 @@ impl Widget {
             view: None,
             #[cfg(feature = "test-hooks")]
             fail_next_draw: false,
+            #[cfg(feature = "test-hooks")]
+            panic_next_draw: false,
         })
     }
 
@@ -502,6 +508,15 @@ impl Widget {
         self.fail_next_draw = true;
     }
 
+    /// Test hook (cargo feature `test-hooks`): the next redraw panics after
+    /// drawing its first chart, as a bug in a chart would. In wasm a panic
+    /// aborts: the call ends in a `RuntimeError` ("unreachable") with `self`
+    /// still borrowed, so every later call on this instance fails too.
+    #[cfg(feature = "test-hooks")]
+    pub fn panic_next_draw(&mut self) {
+        self.panic_next_draw = true;
+    }
+
     /// Redraws every chart at its canvas's current backing size.
     ///
     /// # Errors
@@ -555,6 +570,13 @@ impl Widget {
                     Reason::DrawFailed,
                     "injected draw failure".into(),
                 ));
+            }
+            #[cfg(feature = "test-hooks")]
+            if i == 1 && std::mem::take(&mut self.panic_next_draw) {
+                panic!(
+                    "injected panic inside the draw of the {} chart",
+                    kind.name()
+                );
             }
             let _ = i;
             let drawn = paint(*kind, canvas, |root| {
