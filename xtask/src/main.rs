@@ -30,7 +30,11 @@ Commands:
                             random UI actions (tests/e2e/fuzz.mjs; default 500
                             actions, a checkpoint every 25, a random seed that is
                             printed); a soak is --actions 5000
-  bench                     cargo bench, then tests/e2e/bench.mjs if present
+  bench [--port N] [--browser]
+                            cargo bench (criterion; also writes
+                            docs/work-precision.svg), then tests/e2e/bench.mjs
+                            against dist/ served on port N (default: a free
+                            one); --browser runs only the browser bench
   figures [--check]         cargo run --release --example figures -- docs/figures;
                             --check draws them elsewhere and fails if docs/figures differs
   schema [--check]          Write www/js/schema.js from the Rust schema (src/schema.rs);
@@ -63,10 +67,7 @@ fn run(args: &[String]) -> Result<()> {
         "serve" => serve::cli(rest),
         "test" => test::cli(rest),
         "fuzz" => fuzz(rest),
-        "bench" => {
-            no_extra_args(rest)?;
-            bench::bench()
-        }
+        "bench" => bench::bench(&bench::parse(rest)?),
         "figures" => match rest {
             [] => figures(),
             [flag] if flag == "--check" => figures_check(),
