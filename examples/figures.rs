@@ -1,12 +1,15 @@
 //! `cargo run --release --example figures -- OUT_DIR` (or `cargo xtask figures`):
-//! the paper's Figures 2-7 with the paper's parameters, as SVG files, drawn by
-//! the same chart code the widget uses on the canvas.
+//! the paper's Figures 2-7 with the paper's parameters, as SVG files. Figures
+//! 2, 3, 4 (right), 5, 6 and 7 are drawn as the paper draws them by
+//! `chart::figures`; Figure 4 (left) and the three single-ball panels of
+//! Figure 5 are the page's own charts. docs/figures/README.md lists each file.
 
 // SVG output needs plotters' svg_backend, a native-only dev-dependency
 // feature; on wasm32 this example is an empty program.
 #[cfg(not(target_arch = "wasm32"))]
 mod native {
     use plotters::prelude::*;
+    use projectile_widget::chart::figures;
     use projectile_widget::chart::scene::{Overlays, Scene};
     use projectile_widget::chart::text::Text;
     use projectile_widget::chart::{ChartKind, Input, Style};
@@ -61,51 +64,25 @@ mod native {
             text,
         };
 
-        // Figure 2: y(x) at theta0 = 20, 50, 80 deg, V0 = 80 m/s, baseball k.
-        let m = Models::new(&launch(80.0, 50.0, 0.000625)?);
-        let scene = Scene::new(
-            &m,
-            Overlays {
-                vacuum: false,
-                compare: true,
-                twoterm: false,
-                descent: false,
-            },
-        );
-        svg(
-            &out,
-            "fig2-trajectories",
-            ChartKind::Trajectory,
-            &scene,
-            None,
-        )?;
+        // Figures 2, 3, 4 (right), 5, 6, 7 as the paper draws them.
+        for fig in figures::all(&out.text).map_err(|e| e.to_string())? {
+            let path = out.dir.join(format!("{}.svg", fig.name));
+            let root = SVGBackend::new(&path, fig.size).into_drawing_area();
+            figures::draw(&root, &fig, &out.style, &out.text).map_err(|e| e.to_string())?;
+            println!("wrote {}", path.display());
+        }
 
-        // Figure 3: f and its approximations f2, f3 at theta0 = 60 deg.
-        let m = Models::new(&launch(120.0, 60.0, 0.000625)?);
-        let scene = Scene::new(&m, Overlays::default());
-        svg(
-            &out,
-            "fig3-approximation",
-            ChartKind::Approximation,
-            &scene,
-            None,
-        )?;
-
-        // Figure 4: x(theta) and y(x), V0 = 120 m/s, theta0 = 45 deg, baseball k.
+        // Figure 4 (left): x(theta), V0 = 120 m/s, theta0 = 45 deg: the page's chart.
         let m = Models::new(&launch(120.0, 45.0, 0.000625)?);
         let scene = Scene::new(&m, Overlays::default());
         svg(&out, "fig4-x-of-theta", ChartKind::Angle, &scene, None)?;
-        svg(&out, "fig4-trajectory", ChartKind::Trajectory, &scene, None)?;
 
-        // Figures 5-7: x_as(theta0). Figure 5 has three launches on one plot in
-        // the paper; here each gets its own panel (its own axis, so the
-        // shuttlecock needs no factor 10).
+        // Figure 5, one ball a panel: the page's sweep chart (quadrature,
+        // (11), (12), (13)) at Figure 5's launches, each on its own axis.
         for (name, v0, k) in [
             ("fig5-baseball", 120.0, 0.000625),
             ("fig5-tennis", 70.0, 0.002),
             ("fig5-shuttlecock", 100.0, 0.022),
-            ("fig6-baseball", 55.0, 0.000625),
-            ("fig7-shuttlecock", 117.0, 0.022),
         ] {
             let l = launch(v0, 45.0, k)?;
             let m = Models::new(&l);

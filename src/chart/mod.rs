@@ -10,6 +10,7 @@
 
 pub mod angle;
 pub mod approximation;
+pub mod figures;
 pub mod scene;
 pub mod speed;
 pub mod sweep;
