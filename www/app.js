@@ -14,6 +14,9 @@ import { queryFor, readUrl, urlLocale } from "./js/url.js";
 /** Ignored URL parameters listed one by one; the rest are counted. */
 const MAX_LISTED = 20;
 
+// First: the page's scripts run (style.css shows a notice while html[data-app] is "loading").
+document.documentElement.dataset.app = "starting";
+
 // ----- the language: ?locale=, then the browser's languages, then English -----
 const chosen = chooseLocale({ url: urlLocale(window.location.search), languages: navigator.languages || [] });
 const text = await loadText(chosen.code).catch(() => loadText("en"));

@@ -16,7 +16,7 @@ import { Instance, stateOf } from "./js/instance.js";
 import { chooseLocale } from "./js/locale.js";
 import { CHARTS, DEFAULTS, FLAGS, PARAM_NAMES, validateCharts, validateParams } from "./js/params.js";
 import { english } from "./js/text.js";
-import { loadWasm } from "./js/wasm.js";
+import { isTrap, loadWasm, restartWasm } from "./js/wasm.js";
 
 /**
  * solve(params) -> Promise of the solve() object (the schema of src/solution.rs): the
@@ -24,7 +24,14 @@ import { loadWasm } from "./js/wasm.js";
  */
 export async function solve(params) {
   const wasm = await loadWasm(english);
-  return wasm.solve(params);
+  try {
+    return wasm.solve(params);
+  } catch (e) {
+    if (!isTrap(e)) throw e;
+    // A trap (a bug): the page gets a fresh instance; this call is not retried.
+    restartWasm(wasm, english).catch(() => {});
+    throw Object.assign(new Error(english.t("error.solve.restarted")), { param: "solve", reason: "restarted" });
+  }
 }
 
 export { CHARTS, DEFAULTS, FLAGS, PARAM_NAMES };
@@ -59,13 +66,26 @@ export function mount(element, options = {}) {
   const charts = validateCharts(options.charts, text);
   const { code } = chooseLocale({ option: options.locale, languages: navigator.languages || [] });
   const inst = new Instance(element, { values, charts, onChange: options.onChange, locale: code });
+  let reading = false; // inside validateParams: a getter of `params` runs caller code
+  const reentrant = (key) => Object.assign(new Error(text.t(key)), { param: "set", reason: "reentrant" });
   return Object.freeze({
     element,
     locale: code,
     ready: inst.ready,
     set(params) {
       if (inst.destroyed) throw Object.assign(new Error("set: the widget was destroyed"), { param: "widget", reason: "destroyed" });
-      inst.applyValues(validateParams(params, text));
+      // A getter that calls set() again, or an onChange (a projectile-change listener) that
+      // calls it: refused with a clear error, so that one set() never runs inside another.
+      if (reading) throw reentrant("error.set.reentrant");
+      if (inst.notifying) throw reentrant("error.set.in_change");
+      let values;
+      reading = true;
+      try {
+        values = validateParams(params, text);
+      } finally {
+        reading = false;
+      }
+      inst.applyValues(values);
       return { ...inst.state };
     },
     get: () => stateOf(inst.state),

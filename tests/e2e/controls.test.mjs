@@ -179,7 +179,7 @@ test("slider drags are coalesced into animation frames", () => withPage(env, { p
   assert.equal(await page.inputValue("input[type=text][name=v0]"), "149");
 }));
 
-test("errors thrown by the widget show in the alert area; the last valid state stays", () => withPage(env, { before: ({ page }) => useStub(page), path: "" }, async ({ page }) => {
+test("errors thrown by the widget show in the alert area (a trap as a restart, never its message); the last valid state stays", () => withPage(env, { before: ({ page }) => useStub(page), path: "" }, async ({ page }) => {
   assert.equal(await readout(page, "asymptote.analytic"), "120.0");
   const body = await page.innerText("body");
   assert.ok(!/NaN|Infinity|undefined|null/.test(body), "NaN/missing fields are shown as a dash");
@@ -189,7 +189,8 @@ test("errors thrown by the widget show in the alert area; the last valid state s
   await page.fill("input[type=text][name=v0]", "250");
   const alert = page.locator('.pw [data-alert][role="alert"]');
   await alert.waitFor({ state: "visible" });
-  assert.match(await alert.textContent(), /boom/);
+  await alert.filter({ hasText: /restarted/ }).waitFor();
+  assert.doesNotMatch(await alert.textContent(), /boom|unreachable|panicked/);
   assert.equal(await readout(page, "asymptote.analytic"), "120.0");
   assert.equal(await page.inputValue("input[type=range][name=v0]"), "120");
 
@@ -202,6 +203,7 @@ test("errors thrown by the widget show in the alert area; the last valid state s
   await page.fill("input[type=text][name=theta0]", "45");
   await page.fill("input[type=text][name=v0]", "100");
   await page.waitForFunction(() => document.querySelector('[data-readout="asymptote.analytic"]').textContent === "100.0");
+  await alert.getByRole("button").click(); // the restart notice stays until dismissed
   assert.equal(await alert.isVisible(), false);
 }));
 

@@ -1,5 +1,7 @@
 // A stand-in for pkg/projectile_widget.js, served with page.route(), to test how the
 // page copes with a misbehaving widget (thrown panics, NaN and missing fields).
+// An error without `reason` (v0 = 250, a panic's message) is a trap to the page: it
+// restarts the module (www/js/wasm.js), and the restart gets this stub again.
 export const STUB_WIDGET = `
 export default async function init() {}
 export function solve() { return {}; }
@@ -35,6 +37,7 @@ export class Widget {
 `;
 
 export function useStub(page) {
-  return page.route("**/pkg/projectile_widget.js", (route) =>
+  // Any query too: after a trap the page imports the glue again as projectile_widget.js?r=N.
+  return page.route((url) => url.pathname.endsWith("/pkg/projectile_widget.js"), (route) =>
     route.fulfill({ status: 200, contentType: "text/javascript", body: STUB_WIDGET }));
 }

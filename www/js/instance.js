@@ -15,7 +15,7 @@ import { Probe } from "./probe.js";
 import { liveSummary, updateDescriptions, updateReadouts, updateTable } from "./readouts.js";
 import { Surface } from "./surface.js";
 import { english, loadText } from "./text.js";
-import { ensureStylesheet, loadWasm } from "./wasm.js";
+import { ensureStylesheet, isTrap, loadWasm, restartWasm, watchWasm } from "./wasm.js";
 import { Zoom } from "./zoom.js";
 
 /** The parameters and flags of a state, as get() returns them (and set() takes back). */
@@ -23,6 +23,14 @@ export const stateOf = (s) => ({
   ...launchParams(s),
   ...Object.fromEntries(FLAGS.map((n) => [n, Boolean(s[n])])),
 });
+
+/** After this long without the wasm, the widget says it is still loading (ms). */
+export const SLOW_LOAD_MS = 4000;
+/** A set() slower than this (ms, about three frames) counts as slow; SLOW_RUN in a row say so. */
+export const SLOW_SET_MS = 40;
+const SLOW_RUN = 3;
+/** Methods whose callers take `undefined` for "no answer" (the flight, the probe, the zoom button). */
+const QUIET = new Set(["flight_at", "probe_at", "probe_reading", "zoomed", "kept_list"]);
 
 export class Instance {
   constructor(element, { values, charts, onChange, locale }) {
@@ -34,7 +42,11 @@ export class Instance {
     this.state = { ...DEFAULTS, ...values };
     this.lastGood = { ...this.state };
     this.result = null;
-    this.widget = null;
+    this.widget = null; // the guarded wasm Widget (see guard()), null while there is none
+    this.wasm = null; // the module it belongs to
+    this.dark = false;
+    this.slowSets = 0;
+    this.notifying = false; // inside onChange / the projectile-change event (set() is refused there)
     this.controls = null;
     this.paramsDirty = true;
     this.scale = 1; // the charts' type scale: presentScale() while presenting
@@ -114,13 +126,17 @@ export class Instance {
 
   async start() {
     const { text } = this;
+    // A module that never arrives (a request that hangs) is said, not left at "loading".
+    const slow = this.scope.later(() => this.messages.alert("load", { title: text.t("alert.slow_load.title"), text: text.t("alert.slow_load.text") }), SLOW_LOAD_MS);
     try {
       const wasm = await loadWasm(text);
       if (this.destroyed) return;
-      // English under the translation: a chart word it lacks is drawn in English.
-      this.widget = new wasm.Widget(this.canvases, { ...english.catalog, ...text.catalog });
+      this.scope.cancel(slow);
+      this.messages.alert("load", null);
+      this.widget = this.newWidget(wasm);
     } catch (e) {
       if (this.destroyed) return;
+      this.scope.cancel(slow);
       this.root.dataset.state = "error";
       this.messages.alert("load", { title: text.t("alert.load.title"), text: text.t("alert.load.text", { error: errorText(e, text) }) });
       this.controls.setDisabled(true);
@@ -128,6 +144,13 @@ export class Instance {
       this.readyResolve(false);
       return;
     }
+    this.unwatch = watchWasm({
+      lost: () => this.wasmLost(),
+      restarted: (mod) => this.wasmRestarted(mod),
+      failed: () => this.wasmFailed(),
+    });
+    this.scope.cleanups.push(() => this.unwatch());
+    this.watchContexts();
     this.surface.watch();
     this.surface.sizeDirty = false;
     this.surface.resize(); // backing stores and pixel ratio before the first draw
@@ -136,6 +159,119 @@ export class Instance {
     this.compute();
     if (!this.result) this.root.dataset.state = "error";
     this.readyResolve(Boolean(this.result));
+  }
+
+  /** A Widget of module `wasm` on this widget's canvases, guarded (English under the translation). */
+  newWidget(wasm) {
+    const raw = new wasm.Widget(this.canvases, { ...english.catalog, ...this.text.catalog });
+    this.wasm = wasm;
+    return this.guard(raw, wasm);
+  }
+
+  /**
+   * `raw` behind a proxy: a typed error passes through; any other error (a trap, or the
+   * "recursive use" of a Widget a trap left borrowed) restarts the wasm for the whole page
+   * and is thrown as a typed `restarting` error, never shown (or, for QUIET methods,
+   * answered with undefined). A Widget that was replaced is never called again.
+   */
+  guard(raw, wasm) {
+    const lost = () => Object.assign(new Error(this.text.t("error.restarting")), { param: "widget", reason: "restarting" });
+    const proxy = new Proxy(raw, {
+      get: (target, prop) => {
+        const v = target[prop];
+        if (typeof v !== "function" || typeof prop !== "string" || prop.startsWith("__")) return v;
+        return (...args) => {
+          if (this.widget !== proxy && prop !== "free") {
+            if (QUIET.has(prop)) return undefined;
+            throw lost();
+          }
+          try {
+            return v.apply(target, args);
+          } catch (e) {
+            if (!isTrap(e) || prop === "free") throw e;
+            this.trapped(wasm);
+            if (QUIET.has(prop)) return undefined;
+            throw lost();
+          }
+        };
+      },
+    });
+    return proxy;
+  }
+
+  /** A call into `wasm` trapped: every widget on the page gets a fresh instance. */
+  trapped(wasm) {
+    if (this.wasm !== wasm) return;
+    this.keptBefore = this.kept ? [...this.kept.list] : [];
+    restartWasm(wasm, this.text).catch(() => {}); // failed() says it
+  }
+
+  /** The page's wasm instance is being replaced: drop this Widget (it may be borrowed forever). */
+  wasmLost() {
+    if (this.widget && !this.keptBefore) this.keptBefore = [...this.kept.list];
+    this.widget = null;
+    this.wasm = null;
+  }
+
+  /** A fresh wasm instance: a new Widget with the last valid launch, the kept flights, the view. */
+  wasmRestarted(mod) {
+    if (this.destroyed || !this.canvases) return;
+    const kept = this.keptBefore || [];
+    this.keptBefore = null;
+    try {
+      const w = this.newWidget(mod);
+      this.widget = w;
+      w.set_pixel_ratio(this.surface.pixelRatio * this.scale);
+      w.set_dark(this.dark);
+      let list = [];
+      for (const k of kept) {
+        w.set({ ...k });
+        list = w.keep();
+      }
+      this.kept.show(Array.isArray(list) ? list : []);
+    } catch (e) {
+      if (isTrap(e) || e.reason === "restarting") return; // the guard restarts again (or gives up)
+      // a kept launch the fresh instance refuses: go on without the kept flights
+    }
+    Object.assign(this.state, this.lastGood);
+    this.controls.sync();
+    this.messages.alert("calc", null);
+    this.messages.alert("restart", { title: this.text.t("alert.restarted"), dismissible: true });
+    this.paramsDirty = true;
+    this.surface.schedule();
+  }
+
+  /** The wasm could not be restarted: say so, and stop taking input. */
+  wasmFailed() {
+    if (this.destroyed || !this.controls) return;
+    this.widget = null;
+    this.root.dataset.state = "error";
+    this.messages.alert("restart", null);
+    this.messages.alert("load", { title: this.text.t("alert.restart_failed.title"), text: this.text.t("alert.restart_failed.text") });
+    this.controls.setDisabled(true);
+  }
+
+  /**
+   * A 2D canvas can lose its backing store (GPU memory reclaimed, a driver reset): the
+   * browser fires contextlost, then contextrestored with the canvas blank. Say so while
+   * it is lost, and redraw every chart once it is back.
+   */
+  watchContexts() {
+    const { scope, text } = this;
+    const lost = new Set();
+    for (const [chart, canvas] of Object.entries(this.canvases)) {
+      if (!canvas) continue;
+      scope.listen(canvas, "contextlost", () => {
+        lost.add(chart);
+        this.messages.alert("context", { title: text.t("alert.context_lost") });
+      });
+      scope.listen(canvas, "contextrestored", () => {
+        lost.delete(chart);
+        if (lost.size === 0) this.messages.alert("context", null);
+        this.redrawAll();
+        this.flight.redraw();
+      });
+    }
   }
 
   destroy() {
@@ -157,6 +293,7 @@ export class Instance {
   }
 
   setDark(dark, changed) {
+    this.dark = dark;
     if (!this.widget) return;
     this.widget.set_dark(dark);
     if (changed) this.redrawAll();
@@ -222,7 +359,19 @@ export class Instance {
   }
 
   reportCalcError(e) {
+    if (e && e.reason === "restarting") return; // wasmRestarted() says what happened
     this.messages.calcError(e);
+  }
+
+  /** Say when set() keeps taking longer than a few frames (the charts then lag the sliders). */
+  timed(ms) {
+    const slow = ms > SLOW_SET_MS;
+    this.slowSets = slow ? Math.max(1, this.slowSets + 1) : Math.min(-1, this.slowSets - 1);
+    if (this.slowSets === SLOW_RUN) {
+      this.messages.alert("slow", { title: this.text.t("alert.slow_calc", { ms: Math.round(ms) }), dismissible: true });
+    } else if (this.slowSets === -SLOW_RUN) {
+      this.messages.alert("slow", null);
+    }
   }
 
   /** Push the current state to the widget; on failure restore the last good state. */
@@ -233,6 +382,7 @@ export class Instance {
       return el && el.type === "text" && this.root.contains(el) ? el : null;
     };
     let r;
+    const t0 = performance.now();
     try {
       r = this.widget.set({ ...params, probe: this.probe.target(params.theta0) });
     } catch (e) {
@@ -241,6 +391,7 @@ export class Instance {
       this.controls.sync(active());
       return;
     }
+    this.timed(performance.now() - t0);
     this.result = r;
     if (r && r.ball) {
       // k (and rho, from an altitude) as the ball gave them
@@ -264,17 +415,23 @@ export class Instance {
     this.messages.announce(() => this.result && liveSummary(text, this.result));
     this.root.dataset.state = "ready";
     const detail = { params: { ...params }, result: r };
-    if (typeof this.onChange === "function") {
-      try {
-        this.onChange(detail);
-      } catch (e) {
-        // a caller's bug must not break the widget; report it like any uncaught error
-        setTimeout(() => {
-          throw e;
-        });
+    // set() is refused while the caller hears of this change (see widget.js).
+    this.notifying = true;
+    try {
+      if (typeof this.onChange === "function") {
+        try {
+          this.onChange(detail);
+        } catch (e) {
+          // a caller's bug must not break the widget; report it like any uncaught error
+          setTimeout(() => {
+            throw e;
+          });
+        }
       }
+      this.root.dispatchEvent(new CustomEvent("projectile-change", { detail }));
+    } finally {
+      this.notifying = false;
     }
-    this.root.dispatchEvent(new CustomEvent("projectile-change", { detail }));
   }
 }
 

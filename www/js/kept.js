@@ -7,6 +7,7 @@ export class KeptFlights {
   /** `widget()` returns the wasm Widget or null. */
   constructor(scope, text, widget) {
     Object.assign(this, { scope, text, widget });
+    this.list = []; // the kept launches shown (a fresh wasm instance keeps them again)
   }
 
   wire() {
@@ -31,6 +32,7 @@ export class KeptFlights {
 
   show(list) {
     const { scope, text } = this;
+    this.list = list;
     const ol = scope.$("[data-kept]");
     if (!ol) return;
     ol.replaceChildren(...list.map((p, i) => {

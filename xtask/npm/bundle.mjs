@@ -6,9 +6,10 @@
 //                                          offline; its CSP allows exactly its inline script
 //                                          and style (sha256 hashes), no 'unsafe-inline'
 import { createHash } from "node:crypto";
-import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
+import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
 import { join } from "node:path";
-import { buildSync } from "esbuild";
+import { buildSync, transformSync } from "esbuild";
 
 const dist = process.argv[2];
 if (!dist) {
@@ -20,6 +21,17 @@ const define = {
   __PW_INLINE_WASM__: JSON.stringify(read("pkg/projectile_widget_bg.wasm").toString("base64")),
   __PW_INLINE_CSS__: JSON.stringify(buildSync({ stdin: { contents: read("widget.css").toString(), loader: "css" }, minify: true, write: false, charset: "utf8" }).outputFiles[0].text),
 };
+// Recovery after a wasm trap (www/js/wasm.js) needs a fresh copy of the wasm-bindgen glue,
+// which keeps one instance per copy. A bundle cannot import a file again, and the offline
+// page's CSP refuses blob: and data: scripts, so each bundle carries the glue a second time
+// as a function, __PW_MAKE_GLUE__, that evaluates a new copy on each call (the glue as an
+// IIFE inside it; import.meta is unused there: the wasm is given as bytes).
+const glue = read("pkg/projectile_widget.js").toString();
+if (glue.split("import.meta.url").length !== 2) throw new Error("the glue no longer uses import.meta.url once");
+const iife = transformSync(glue.replace("import.meta.url", "undefined"), { format: "iife", globalName: "glue", loader: "js", logLevel: "warning" }).code;
+const scratch = mkdtempSync(join(tmpdir(), "pw-bundle-"));
+const factory = join(scratch, "glue-factory.js");
+writeFileSync(factory, `export function __PW_MAKE_GLUE__() {\n${iife}\nreturn glue;\n}\n`);
 const bundle = (entry) => buildSync({
   entryPoints: [join(dist, entry)],
   bundle: true,
@@ -28,10 +40,12 @@ const bundle = (entry) => buildSync({
   charset: "utf8",
   legalComments: "none",
   define,
+  inject: [factory],
   write: false,
   logLevel: "warning",
 }).outputFiles[0].text;
 
+process.on("exit", () => rmSync(scratch, { recursive: true, force: true }));
 mkdirSync(join(dist, "standalone"), { recursive: true });
 const standalone = bundle("widget.js");
 writeFileSync(join(dist, "standalone/projectile-widget.js"), standalone);
