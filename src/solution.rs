@@ -77,9 +77,44 @@ pub struct Solution {
     pub working: Coefficients,
     /// The launch angle that maximises L for this V0, k, g and h0.
     pub optimum: Optimum,
+    /// The simple closed forms of (13) for H, x_a, L, T and theta_d (from the
+    /// ground: with h0 > 0 its L, T and theta_d are where y = 0, so absent).
+    pub formula13: Simple13,
+    /// The speeds V(theta) of (2) at the apex and at the exact impact, and V_term.
+    pub speed: Speeds,
     /// The ball and its air, when k came from them.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ball: Option<BallReport>,
+}
+
+/// (13)'s closed forms (section 6): H = V0^2 sin^2 / (g (2 + k V0^2 sin)), ...
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Simple13 {
+    /// x_a, H (no t: (13) gives none).
+    pub apex: Apex13,
+    /// L, T, theta_d (degrees); absent from a height.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub impact: Option<Impact>,
+}
+
+/// The apex by (13).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Apex13 {
+    /// x_a, m.
+    pub x: f64,
+    /// H, m.
+    pub y: f64,
+}
+
+/// Speeds of the flight, m/s.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Speeds {
+    /// V(0): at the apex.
+    pub apex: f64,
+    /// V(theta_d) at the exact impact.
+    pub impact: f64,
+    /// V_term = 1/sqrt(k).
+    pub terminal: f64,
 }
 
 /// Where k came from: the ball, its air, and the regime at launch.
@@ -391,6 +426,25 @@ impl Solution {
             at,
             working: models.analytic.coefficients(),
             optimum,
+            formula13: {
+                let f = formula_13(&models.launch);
+                Simple13 {
+                    apex: Apex13 { x: f.x_a, y: f.h },
+                    impact: (models.launch.h0() == 0.0).then_some(Impact {
+                        x: f.l,
+                        t: f.t,
+                        theta: f.theta_d.to_degrees(),
+                    }),
+                }
+            },
+            speed: {
+                let v = crate::physics::drag::Drag::new(&models.launch);
+                Speeds {
+                    apex: v.speed(0.0),
+                    impact: v.speed(models.exact.impact().theta.to_radians()),
+                    terminal: models.launch.v_term(),
+                }
+            },
             ball: None,
         })
     }

@@ -642,3 +642,74 @@ fn theta0_88_deg_where_9_is_0_over_0_is_finite_and_continuous() {
         }
     }
 }
+
+/// Issue 12 item 3: (11) in real numbers, term by term, as the working panel
+/// shows it; a calculator following the displayed values reaches 293.9 m.
+#[test]
+fn formula_11_term_by_term_reaches_293_9_at_figure_4() {
+    let a = Analytic::new(&Launch::figure_4());
+    let r = a.real_11();
+    assert_eq!(format!("{:.1}", r.term1 + r.term2 + r.term3), "293.9");
+    assert_eq!(r.sum, a.asymptote_11());
+    assert_eq!(
+        (r.form1, r.form3),
+        ("artanh", "arctan"),
+        "b3 imaginary, d2 real"
+    );
+    // Each term from its displayed pieces, as a student keys it in.
+    let (g, k) = (9.81, 0.000625);
+    let c = a.coefficients();
+    let keyed = |form: &str, b: f64, w: f64, alpha: f64| {
+        let f = if form == "artanh" {
+            (b * w).atanh()
+        } else {
+            (b * w).atan()
+        };
+        2.0 * f / (g * k * alpha * b)
+    };
+    assert!(rel(keyed(r.form1, r.b3, r.w1, c.alpha1), r.term1) < 1e-12);
+    assert!(rel(keyed(r.form2, r.b4, r.w2, c.alpha1), r.term2) < 1e-12);
+    assert!(rel(keyed(r.form3, r.d2, r.w3, c.beta1), r.term3) < 1e-12);
+    // And over the grid the terms sum to (11), whichever form each takes.
+    let mut forms = std::collections::BTreeSet::new();
+    for l in grid() {
+        let r = Analytic::new(&l).real_11();
+        forms.insert(r.form2);
+        assert!(r.term1.is_finite() && r.term2.is_finite() && r.term3.is_finite());
+    }
+    assert_eq!(
+        forms.len(),
+        2,
+        "b4 is real for some launches and imaginary for others"
+    );
+}
+
+/// Issue 12 item 4: (13)'s simple closed forms and the speeds in solve()'s
+/// output, at Fig. 4 (the paper's launch): H by (13) is 87.8 m against 109.2 m
+/// exact; V at the apex 25.2 m/s, V_term 40 m/s.
+#[test]
+fn solve_gives_the_simple_closed_forms_of_13_and_the_speeds() {
+    let s = projectile_widget::solution::solve(120.0, 45.0, 0.000625, 9.81, &[]).unwrap();
+    assert_eq!(format!("{:.1}", s.formula13.apex.y), "87.8");
+    assert_eq!(format!("{:.1}", s.apex.exact.y), "109.2");
+    let i = s.formula13.impact.expect("from the ground");
+    assert!(i.x > 0.0 && i.t > 0.0 && i.theta < 0.0);
+    assert_eq!(format!("{:.1}", s.speed.terminal), "40.0");
+    assert!((s.speed.apex - 25.2).abs() < 0.05, "{}", s.speed.apex);
+    // V at impact lies between V at the apex and V0 (a fast ball slowing down).
+    assert!(s.speed.impact > s.speed.apex && s.speed.impact < 120.0);
+    let high = Launch::from_values(
+        projectile_widget::schema::Values::defaults()
+            .with(projectile_widget::schema::Param::H0, 10.0),
+    )
+    .unwrap();
+    let sh = projectile_widget::solution::Solution::of(
+        &projectile_widget::physics::Models::new(&high),
+        &[],
+    )
+    .unwrap();
+    assert!(
+        sh.formula13.impact.is_none(),
+        "(13) is from the ground only"
+    );
+}

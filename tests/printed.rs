@@ -383,3 +383,30 @@ fn printed_y3_is_wrong_and_the_corrected_sign_matches_exact() {
         assert!(y_b < y_a, "{l:?}: corrected y3 does not fall");
     }
 }
+
+/// The trap of (13): x_as = L + ln[(e^2 V1/V2)^cos(theta1) (V1 sqrt k)^cos(theta2)]/(2 g k)
+/// writes theta1 in the exponent, but V1 = V(theta_d) and theta2 = (theta_d - pi/2)/2
+/// say that this theta1 is the impact angle theta_d, not section 4's
+/// theta1 = -theta0/2 - 45 deg. At Fig. 4, (13) as meant gives 257.65 m; with
+/// section 4's theta1 in the exponent, 270.76 m (-8.1 % against 294.74 exact).
+#[test]
+fn formula_13_with_section_4s_theta1_is_the_trap() {
+    use projectile_widget::physics::drag::Drag;
+    use projectile_widget::physics::literature::formula_13;
+    let l = Launch::figure_4();
+    let (g, k) = (l.g(), l.k());
+    let f = formula_13(&l);
+    let drag = Drag::new(&l);
+    let v1 = drag.speed(f.theta_d);
+    let theta2 = 0.5 * (f.theta_d - FRAC_PI_2);
+    let v2 = drag.speed(theta2);
+    let with_exponent = |theta1: f64| {
+        let log = theta1.cos() * (2.0 + (v1 / v2).ln()) + theta2.cos() * (v1 * k.sqrt()).ln();
+        f.l + log / (2.0 * g * k)
+    };
+    assert_eq!(format!("{:.2}", with_exponent(f.theta_d)), "257.65");
+    assert_eq!(format!("{:.2}", f.x_as), "257.65");
+    let trap = with_exponent(-l.theta0() / 2.0 - std::f64::consts::FRAC_PI_4);
+    assert_eq!(format!("{trap:.2}"), "270.76");
+    assert_eq!(format!("{:.1}", 100.0 * (trap / 294.7416 - 1.0)), "-8.1");
+}

@@ -168,6 +168,50 @@ pub struct Coefficients {
     pub B2: f64,
     /// B3 = 1/(k g alpha2 b4)
     pub B3: Complex,
+    /// Formula (11) term by term, in real numbers a calculator can reach.
+    pub real: Real11,
+}
+
+/// Formula (11) in its real form, term by term:
+///
+/// ```text
+/// x_as = A1 arctan(b3 w1) + A2 arctan(b4 w2) + A3 arctan(d2 w3)
+/// w1 = 1/(2 b1 cot(theta0) - 1),  w2 = 1/(1 - 2 b1 cot(theta1)),  w3 = 1/(1 - 2 d1 tan(theta1))
+/// ```
+///
+/// (the third term is (11)'s A3 arccot((1 - 2 d1 tan(theta1))/d2) while
+/// 1 - 2 d1 tan(theta1) > 0). Where b is imaginary, b = i|b|, the rule
+/// arctan(i y) = i artanh(y) makes the term real:
+/// A arctan(b w) = 2 artanh(|b| w) / (g k alpha |b|); where it is real,
+/// 2 arctan(b w) / (g k alpha b).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Real11 {
+    /// w1 = 1/(2 b1 cot(theta0) - 1)
+    pub w1: f64,
+    /// w2 = 1/(1 - 2 b1 cot(theta1))
+    pub w2: f64,
+    /// w3 = 1/(1 - 2 d1 tan(theta1))
+    pub w3: f64,
+    /// |b3|, |b4|, |d2| (each is real or imaginary: see `form1`..`form3`).
+    pub b3: f64,
+    /// |b4|
+    pub b4: f64,
+    /// |d2|
+    pub d2: f64,
+    /// `"artanh"` where b3 is imaginary, `"arctan"` where it is real.
+    pub form1: &'static str,
+    /// The same for b4.
+    pub form2: &'static str,
+    /// The same for d2.
+    pub form3: &'static str,
+    /// The three terms, m.
+    pub term1: f64,
+    /// Second term, m.
+    pub term2: f64,
+    /// Third term, m.
+    pub term3: f64,
+    /// Their sum: x_as by (11), m.
+    pub sum: f64,
 }
 
 /// alpha1 and alpha2 of (5). `ln tan(theta0/2 + pi/4) = asinh(tan theta0)`;
@@ -387,14 +431,37 @@ impl Analytic {
 
     /// The asymptote by formula (11), in its real form.
     pub fn asymptote_11(&self) -> f64 {
+        self.real_11().sum
+    }
+
+    /// Formula (11) term by term ([`Real11`]).
+    pub fn real_11(&self) -> Real11 {
         let b1 = self.q2.c;
-        let z1 = self.u0 / (2.0 * b1 - self.u0);
-        let z2 = self.u1 / (self.u1 - 2.0 * b1);
-        let z3 = 1.0 / (1.0 - 2.0 * self.q3.a * self.u1);
+        let w1 = self.u0 / (2.0 * b1 - self.u0);
+        let w2 = self.u1 / (self.u1 - 2.0 * b1);
+        let w3 = 1.0 / (1.0 - 2.0 * self.q3.a * self.u1);
+        // z atanc(Delta z^2) = arctan(sqrt(Delta) z)/sqrt(Delta), real for either sign of Delta.
         let g = |delta: f64, z: f64| z * atanc(delta * z * z);
-        2.0 * self.gk_inv
-            * ((g(self.q1.delta(), z1) + g(self.q2.delta(), z2)) / self.alpha1
-                + g(self.q3.delta(), z3) / self.beta.1)
+        let form = |delta: f64| if delta < 0.0 { "artanh" } else { "arctan" };
+        let (d1, d2, d3) = (self.q1.delta(), self.q2.delta(), self.q3.delta());
+        let term1 = 2.0 * self.gk_inv * g(d1, w1) / self.alpha1;
+        let term2 = 2.0 * self.gk_inv * g(d2, w2) / self.alpha1;
+        let term3 = 2.0 * self.gk_inv * g(d3, w3) / self.beta.1;
+        Real11 {
+            w1,
+            w2,
+            w3,
+            b3: d1.abs().sqrt(),
+            b4: d2.abs().sqrt(),
+            d2: d3.abs().sqrt(),
+            form1: form(d1),
+            form2: form(d2),
+            form3: form(d3),
+            term1,
+            term2,
+            term3,
+            sum: term1 + term2 + term3,
+        }
     }
 
     /// The asymptote as the sum of the pieces of (10) at theta = -pi/2.
@@ -432,6 +499,7 @@ impl Analytic {
             B1: (one / (b3 * (k * g * self.alpha2))).into(),
             B2: 1.0 / (2.0 * k * g * self.alpha2),
             B3: (one / (b4 * (k * g * self.alpha2))).into(),
+            real: self.real_11(),
         }
     }
 }

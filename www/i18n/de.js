@@ -319,5 +319,17 @@ export default {
   "zoom.help": "Strg + Mausrad oder Zwei-Finger-Geste zum Zoomen, Ziehen zum Verschieben; auf diesen Schaltflächen + − 0 und die Pfeiltasten",
   "action.zoom-in": "Vergrößern",
   "action.zoom-out": "Verkleinern",
-  "action.zoom-reset": "Zoom zurücksetzen"
+  "action.zoom-reset": "Zoom zurücksetzen",
+
+  "working.real.caption": "Formel (11) in reellen Zahlen, Term für Term (für den Taschenrechner)",
+  "working.real.term": "Term",
+  "working.real.value": "Wert, m",
+  "working.real.rule": "b3 ist imaginär (b3 = i|b3|), b4 bei etwa einem Drittel der Würfe: Die Regel arctan(i y) = i artanh(y) macht jeden solchen Term reell, A arctan(b w) = 2 artanh(|b| w)/(g k α |b|). Ist b reell, lautet der Term 2 arctan(b w)/(g k α b).",
+
+  "results.formula13": "(13)",
+  "results.formula13.ref": "einfache geschlossene Formen, vom Boden",
+  "results.speed.apex": "Geschwindigkeit (2) im Scheitel *V*(0) =",
+  "results.speed.impact": "beim Aufprall *V*(*θ*_{d}) =",
+  "results.speed.terminal": "Endgeschwindigkeit *V*_{term} = 1/√*k* =",
+  "results.worst": "Über den ganzen Bereich der Schieberegler gemessen (53.700 Würfe vom Boden), liegt die analytische Spalte innerhalb von 1,7 % des exakten Werts für x_as, 0,82 % für H, 0,56 % für L und 0,68 % für T; das schlechteste x_as liegt bei θ0 = 0,5° mit V0√k ≈ 0,3."
 };

@@ -320,5 +320,17 @@ export default {
   "zoom.help": "Ctrl + wheel or pinch to zoom, drag to pan; on these buttons + − 0 and the arrow keys",
   "action.zoom-in": "Zoom in",
   "action.zoom-out": "Zoom out",
-  "action.zoom-reset": "Reset zoom"
+  "action.zoom-reset": "Reset zoom",
+
+  "working.real.caption": "Formula (11) in real numbers, term by term (for a calculator)",
+  "working.real.term": "Term",
+  "working.real.value": "Value, m",
+  "working.real.rule": "b3 is imaginary (b3 = i|b3|), and b4 is for about a third of launches: the rule arctan(i y) = i artanh(y) makes each such term real, A arctan(b w) = 2 artanh(|b| w)/(g k α |b|). Where b is real the term is 2 arctan(b w)/(g k α b).",
+
+  "results.formula13": "(13)",
+  "results.formula13.ref": "simple closed forms, from the ground",
+  "results.speed.apex": "Speed (2) at the apex *V*(0) =",
+  "results.speed.impact": "at impact *V*(*θ*_{d}) =",
+  "results.speed.terminal": "terminal *V*_{term} = 1/√*k* =",
+  "results.worst": "Measured over the sliders' whole range (53,700 launches from the ground), the analytic column is within 1.7 % of exact for x_as, 0.82 % for H, 0.56 % for L and 0.68 % for T; the worst x_as is at θ0 = 0.5° with V0√k ≈ 0.3."
 };

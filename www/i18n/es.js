@@ -319,5 +319,17 @@ export default {
   "zoom.help": "Ctrl + rueda o pellizco para ampliar, arrastrar para desplazar; en estos botones + − 0 y las flechas",
   "action.zoom-in": "Acercar",
   "action.zoom-out": "Alejar",
-  "action.zoom-reset": "Restablecer zoom"
+  "action.zoom-reset": "Restablecer zoom",
+
+  "working.real.caption": "Fórmula (11) en números reales, término a término (para la calculadora)",
+  "working.real.term": "Término",
+  "working.real.value": "Valor, m",
+  "working.real.rule": "b3 es imaginario (b3 = i|b3|), y b4 lo es en un tercio de los lanzamientos: la regla arctan(i y) = i artanh(y) hace real cada uno de esos términos, A arctan(b w) = 2 artanh(|b| w)/(g k α |b|). Si b es real, el término es 2 arctan(b w)/(g k α b).",
+
+  "results.formula13": "(13)",
+  "results.formula13.ref": "formas cerradas simples, desde el suelo",
+  "results.speed.apex": "Velocidad (2) en el vértice *V*(0) =",
+  "results.speed.impact": "en el impacto *V*(*θ*_{d}) =",
+  "results.speed.terminal": "velocidad límite *V*_{term} = 1/√*k* =",
+  "results.worst": "Medido en todo el rango de los deslizadores (53 700 lanzamientos desde el suelo), la columna analítica está a menos del 1,7 % del valor exacto para x_as, 0,82 % para H, 0,56 % para L y 0,68 % para T; el peor x_as está en θ0 = 0,5° con V0√k ≈ 0,3."
 };

@@ -320,5 +320,17 @@ export default {
   "zoom.help": "Ctrl + molette ou pincement pour zoomer, glisser pour déplacer ; sur ces boutons + − 0 et les flèches",
   "action.zoom-in": "Zoom avant",
   "action.zoom-out": "Zoom arrière",
-  "action.zoom-reset": "Réinitialiser le zoom"
+  "action.zoom-reset": "Réinitialiser le zoom",
+
+  "working.real.caption": "Formule (11) en nombres réels, terme par terme (pour la calculatrice)",
+  "working.real.term": "Terme",
+  "working.real.value": "Valeur, m",
+  "working.real.rule": "b3 est imaginaire (b3 = i|b3|), et b4 l’est pour environ un tiers des lancers : la règle arctan(i y) = i artanh(y) rend chacun de ces termes réel, A arctan(b w) = 2 artanh(|b| w)/(g k α |b|). Quand b est réel, le terme vaut 2 arctan(b w)/(g k α b).",
+
+  "results.formula13": "(13)",
+  "results.formula13.ref": "formes closes simples, depuis le sol",
+  "results.speed.apex": "Vitesse (2) au sommet *V*(0) =",
+  "results.speed.impact": "à l’impact *V*(*θ*_{d}) =",
+  "results.speed.terminal": "vitesse limite *V*_{term} = 1/√*k* =",
+  "results.worst": "Mesurée sur toute la plage des curseurs (53 700 lancers depuis le sol), la colonne analytique est à moins de 1,7 % de l’exact pour x_as, 0,82 % pour H, 0,56 % pour L et 0,68 % pour T ; le pire x_as est à θ0 = 0,5° avec V0√k ≈ 0,3."
 };

@@ -111,6 +111,8 @@ export function readoutText(key, r, k) {
   const err = key.match(/^asymptote\.(\w+)\.error$/);
   if (err) return fmtPercent(relError(r, err[1]));
   const v = getPath(r, key);
+  if (/^working\.real\.form\d$/.test(key)) return v === "artanh" || v === "arctan" ? v : DASH;
+  if (/^working\.real\.(term\d|sum)$/.test(key)) return fmtMeasure(v);
   if (key.startsWith("working.")) return key === "working.theta1" ? fmtAngle(v) : fmtCoef(v);
   if (key.endsWith(".theta") || key.endsWith(".theta0")) return fmtAngle(v);
   return fmtMeasure(v);

@@ -65,20 +65,28 @@ function asymptoteTable(text) {
           </div>`;
 }
 
+/** The (13) column: its closed forms give H, x_a, L, T and θd, not t_a (and from the ground only). */
+const simple = (path) => {
+  const key = path.replace(".{m}", "");
+  return key === "apex.t" ? `<td class="num">—</td>` : `<td class="num" data-readout="formula13.${key}">—</td>`;
+};
+
 function eventsTable(text) {
   const rows = EVENTS.map(([label, path, sub]) => `
-                <tr><th scope="row">${text.html(label)} <span class="sub-label">${text.html(sub)}</span></th>${cells(path)}</tr>`).join("");
+                <tr><th scope="row">${text.html(label)} <span class="sub-label">${text.html(sub)}</span></th>${cells(path)}${simple(path)}</tr>`).join("");
   return `
-          <div class="table-wrap">
+          <div class="table-wrap wide">
             <table class="readouts">
               <caption>${text.html("results.events.caption")}</caption>
               <thead>
-                <tr><th scope="col">${text.html("results.quantity")}</th><th scope="col" class="num">${text.html("results.analytic")} <span class="sub-label">${text.html("results.analytic.ref")}</span></th><th scope="col" class="num">${text.html("results.rk4")}</th><th scope="col" class="num">${text.html("results.exact")}</th></tr>
+                <tr><th scope="col">${text.html("results.quantity")}</th><th scope="col" class="num">${text.html("results.analytic")} <span class="sub-label">${text.html("results.analytic.ref")}</span></th><th scope="col" class="num">${text.html("results.rk4")}</th><th scope="col" class="num">${text.html("results.exact")}</th><th scope="col" class="num">${text.html("results.formula13")} <span class="sub-label">${text.html("results.formula13.ref")}</span></th></tr>
               </thead>
               <tbody>
-                <tr><th scope="row"><abbr title="${text.html("results.H.title")}">${text.html("results.H")}</abbr>${text.html("results.H.unit")}</th>${cells("apex.{m}.y")}</tr>${rows}
+                <tr><th scope="row"><abbr title="${text.html("results.H.title")}">${text.html("results.H")}</abbr>${text.html("results.H.unit")}</th>${cells("apex.{m}.y")}${simple("apex.{m}.y")}</tr>${rows}
               </tbody>
             </table>
+            <p class="hint">${text.html("results.speed.apex")} <span data-readout="speed.apex">—</span> ${text.html("unit.m/s")}, ${text.html("results.speed.impact")} <span data-readout="speed.impact">—</span> ${text.html("unit.m/s")}, ${text.html("results.speed.terminal")} <span data-readout="speed.terminal">—</span> ${text.html("unit.m/s")}.</p>
+            <p class="hint">${text.html("results.worst")}</p>
           </div>`;
 }
 
@@ -98,6 +106,34 @@ function dataTable(text) {
         </details>`;
 }
 
+/**
+ * (11) in real numbers, term by term (working.real of solve()): each term's expression with
+ * the function it takes (artanh where b is imaginary, arctan where real), its pieces and its value.
+ */
+const REAL_TERMS = [
+  ["1", "*A*_{1} arctan(*b*_{3}*w*_{1}) = 2 ", "(|*b*_{3}|*w*_{1}) / (*gkα*_{1}|*b*_{3}|)", [["w1", "*w*_{1} = 1/(2*b*_{1} cot *θ*_{0} − 1)"], ["b3", "|*b*_{3}|"]]],
+  ["2", "*A*_{2} arctan(*b*_{4}*w*_{2}) = 2 ", "(|*b*_{4}|*w*_{2}) / (*gkα*_{1}|*b*_{4}|)", [["w2", "*w*_{2} = 1/(1 − 2*b*_{1} cot *θ*_{1})"], ["b4", "|*b*_{4}|"]]],
+  ["3", "*A*_{3} arccot(1/(*d*_{2}*w*_{3})) = 2 ", "(|*d*_{2}|*w*_{3}) / (*gkβ*_{1}|*d*_{2}|)", [["w3", "*w*_{3} = 1/(1 − 2*d*_{1} tan *θ*_{1})"], ["d2", "|*d*_{2}|"]]],
+];
+
+function realForm(text) {
+  const rows = REAL_TERMS.map(([n, head, tail, parts]) => `
+              <tr><th scope="row">${mathHtml(head)}<span data-readout="working.real.form${n}">—</span>${mathHtml(tail)}
+                <span class="sub-label">${parts.map(([k, s]) => `${mathHtml(s)} = <span data-readout="working.real.${k}">—</span>`).join(", ")}</span></th>
+                <td class="num" data-readout="working.real.term${n}">—</td></tr>`).join("");
+  return `
+          <div class="table-wrap">
+            <table class="readouts real-form">
+              <caption>${text.html("working.real.caption")}</caption>
+              <thead><tr><th scope="col">${text.html("working.real.term")}</th><th scope="col" class="num">${text.html("working.real.value")}</th></tr></thead>
+              <tbody>${rows}
+                <tr><th scope="row">${mathHtml("*x*_{as} (11)")}</th><td class="num" data-readout="working.real.sum">—</td></tr>
+              </tbody>
+            </table>
+            <p class="hint">${text.html("working.real.rule")}</p>
+          </div>`;
+}
+
 function working(text) {
   return `
         <details class="working" data-section="working">
@@ -107,6 +143,7 @@ function working(text) {
             ${WORKING.map(([k, symbol, ref]) => `<div><dt>${mathHtml(symbol)} <span class="ref">${ref}</span></dt><dd data-readout="working.${k}">—</dd></div>`).join("")}
           </dl>
           <p class="formula">${text.html("working.formula")}</p>
+          ${realForm(text)}
         </details>`;
 }
 
