@@ -5,8 +5,8 @@
 // every figure of issue 13, medians over the runs (p90 beside them where there are many):
 //   1. page load, the widget's page and a blank page of the same origin (the machine's
 //      baseline), interleaved: wall time from navigation to the first complete render
-//      (readouts filled and html[data-app=ready], polled every frame) or, for the blank
-//      page, to the end of its load event; the main-thread task time from CDP
+//      (html[data-app] set to ready, seen by a MutationObserver, with the readouts
+//      filled) or, for the blank page, to the end of its load event; the main-thread task time from CDP
 //      Performance.getMetrics (TaskDuration); the cumulative layout shift
 //      (PerformanceObserver 'layout-shift', Lighthouse's session windows, 1 s after ready);
 //   2. the main-thread CPU of the first render from a Chromium trace: the thread time
@@ -27,7 +27,8 @@
 //   6. an animation frame of the flight (one clock step of the simulator, until the
 //      overlay is rasterised).
 // Prints Markdown tables and the budgets of issue 13. Runs in about a minute.
-import { setup } from "./lib.mjs";
+import { chromium } from "playwright-core";
+import { CHROMIUM_ARGS } from "./lib.mjs";
 
 const LOADS = 7; // page loads of each kind, interleaved
 const TRACES = 3; // traced loads of each kind
@@ -46,8 +47,13 @@ const pct = (a, p) => {
   return s[Math.min(s.length - 1, Math.floor(p * s.length))];
 };
 
-// Installed in every page: the layout shifts, for the cumulative layout shift.
+// Installed in every page: when html[data-app] becomes "ready" (the first complete
+// render), and the layout shifts, for the cumulative layout shift.
 function observeShifts() {
+  window.__readyAt = 0;
+  new MutationObserver(() => {
+    if (!window.__readyAt && document.documentElement?.dataset.app === "ready") window.__readyAt = performance.now();
+  }).observe(document, { attributes: true, subtree: true, attributeFilter: ["data-app"] });
   window.__shifts = [];
   try {
     new PerformanceObserver((list) => {
@@ -108,14 +114,28 @@ const clsOf = (shifts) => {
 };
 
 const widgetReady = () =>
-  document.documentElement.dataset.app === "ready" &&
-  /\d/.test(document.querySelector('[data-readout="asymptote.analytic"]')?.textContent || "")
-    ? performance.now()
+  window.__readyAt && /\d/.test(document.querySelector('[data-readout="asymptote.analytic"]')?.textContent || "")
+    ? window.__readyAt
     : false;
-const blankReady = () => (document.readyState === "complete" ? performance.now() : false);
+const blankReady = () => performance.getEntriesByType("navigation")[0]?.loadEventEnd || false;
+// Polled on a timer, not on animation frames (a page whose frames are throttled
+// would never answer); the times are the page's own.
+const POLL = { polling: 10, timeout: 20000 };
 
-const env = await setup();
-const { browser, baseUrl: url } = env;
+let url = process.env.BASE_URL;
+if (!url) throw new Error("BASE_URL is not set: run `cargo xtask bench`, or serve dist/ and set it (see the top of this file)");
+if (!url.endsWith("/")) url += "/";
+// The e2e browser, and no throttling of pages in the background or hidden windows.
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
+  args: [
+    ...CHROMIUM_ARGS,
+    "--disable-background-timer-throttling",
+    "--disable-renderer-backgrounding",
+    "--disable-backgrounding-occluded-windows",
+  ],
+});
+const env = { close: () => browser.close() };
 const started = Date.now();
 
 /** A fresh context (empty cache) and page, with the blank page routed. */
@@ -136,9 +156,8 @@ async function load(blank) {
   await cdp.send("Performance.enable");
   const before = await cdp.send("Performance.getMetrics");
   await page.goto(blank ? url + BLANK : url, { waitUntil: "domcontentloaded" });
-  const t = await page.waitForFunction(blank ? blankReady : widgetReady, null, { polling: "raf", timeout: 20000 });
-  // The blank page: its load event's end (it may be over before the polling starts).
-  const wall = blank ? await page.evaluate(() => performance.getEntriesByType("navigation")[0].loadEventEnd) : await t.jsonValue();
+  const t = await page.waitForFunction(blank ? blankReady : widgetReady, null, POLL);
+  const wall = await t.jsonValue();
   const after = await cdp.send("Performance.getMetrics");
   const task = (m) => m.metrics.find((x) => x.name === "TaskDuration")?.value ?? NaN;
   await page.waitForTimeout(1000);
@@ -152,8 +171,7 @@ async function traced(blank) {
   const { context, page } = await freshPage();
   await browser.startTracing(page, { categories: ["devtools.timeline", "disabled-by-default-devtools.timeline"] });
   await page.goto(blank ? url + BLANK : url, { waitUntil: "domcontentloaded" });
-  const t = await page.waitForFunction(blank ? blankReady : widgetReady, null, { polling: "raf", timeout: 20000 });
-  await t.jsonValue();
+  await page.waitForFunction(blank ? blankReady : widgetReady, null, POLL);
   const events = JSON.parse((await browser.stopTracing()).toString()).traceEvents;
   await context.close();
   // Every renderer main thread of the trace (the page's, and the initial
@@ -235,7 +253,7 @@ try {
   // 3. Slider steps on the real page.
   const { context: stepContext, page } = await freshPage();
   await page.goto(url);
-  await page.waitForFunction(widgetReady, null, { timeout: 20000 });
+  await page.waitForFunction(widgetReady, null, POLL);
   const steps = {
     theta0: await sliderSteps(page, "theta0", PAGE_STEPS, false),
     v0: await sliderSteps(page, "v0", PAGE_STEPS, false),
@@ -300,7 +318,7 @@ try {
   // 4. Canvas calls, on a page with the counting wrappers.
   const { context: countContext, page: countPage } = await freshPage([countCanvasCalls]);
   await countPage.goto(url);
-  await countPage.waitForFunction(widgetReady, null, { timeout: 20000 });
+  await countPage.waitForFunction(widgetReady, null, POLL);
   const firstRender = await countPage.evaluate(() => ({ ...window.__canvas, by: { ...window.__canvas.by } }));
   const byBefore = firstRender.by;
   const counted = {
