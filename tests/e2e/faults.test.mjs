@@ -219,9 +219,10 @@ test("a solve slower than a frame: input stays live, the last value is drawn, an
   await page.waitForFunction((x) => document.querySelector('[data-readout="asymptote.analytic"]').textContent === x, expected);
   const sets = await page.evaluate(() => globalThis.__pwSets);
   assert.ok(sets <= presses + 1, `${sets} set() calls for ${presses} key presses and the first draw (at most one per frame)`);
-  const alert = page.locator('.pw [data-alert][role="alert"]');
-  await alert.waitFor();
-  assert.match(await alert.textContent(), /Each change takes about \d+ ms to calculate on this device/);
+  const note = page.locator('.pw [data-note="slow"]');
+  await note.waitFor();
+  assert.match(await note.textContent(), /^Each change takes about \d+ ms to calculate on this device/);
+  assert.equal(await page.locator(".pw [data-alert]").isVisible(), false, "a note, not an alert: nothing failed");
 }));
 
 test("widget.js that cannot load: a notice appears by CSS within a few seconds instead of 'loading'", () => withPage(env, {

@@ -363,14 +363,20 @@ export class Instance {
     this.messages.calcError(e);
   }
 
-  /** Say when set() keeps taking longer than a few frames (the charts then lag the sliders). */
+  /**
+   * Say when set() keeps taking longer than a few frames (the charts then lag the sliders):
+   * a note, not an alert, as nothing failed (a busy or slow device does this too).
+   */
   timed(ms) {
     const slow = ms > SLOW_SET_MS;
     this.slowSets = slow ? Math.max(1, this.slowSets + 1) : Math.min(-1, this.slowSets - 1);
+    const note = this.scope.$('[data-note="slow"]');
+    if (!note) return;
     if (this.slowSets === SLOW_RUN) {
-      this.messages.alert("slow", { title: this.text.t("alert.slow_calc", { ms: Math.round(ms) }), dismissible: true });
+      note.textContent = this.text.num(this.text.t("alert.slow_calc", { ms: Math.round(ms) }));
+      note.hidden = false;
     } else if (this.slowSets === -SLOW_RUN) {
-      this.messages.alert("slow", null);
+      note.hidden = true;
     }
   }
 

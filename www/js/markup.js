@@ -187,6 +187,7 @@ function controlsMarkup(id, text) {
 export function widgetMarkup(id, charts, text) {
   return `
   <div class="banner banner-error" role="alert" data-alert hidden></div>
+  <p class="hint" role="status" data-note="slow" hidden></p>
   <div class="layout">
     ${controlsMarkup(id, text)}
     <div class="content">
