@@ -10,6 +10,8 @@
 
 pub mod angle;
 pub mod approximation;
+// The paper's figures for `cargo xtask figures` (native only: the page never draws them).
+#[cfg(not(target_arch = "wasm32"))]
 pub mod figures;
 pub mod scene;
 pub mod speed;
