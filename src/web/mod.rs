@@ -352,6 +352,13 @@ pub struct Widget {
     /// The trajectory chart's zoomed or panned window, and the chart's own
     /// window when zooming began (which bounds the zoom).
     view: Option<(View, View)>,
+    /// Per canvas: whether it is on screen (the page says, by an
+    /// IntersectionObserver); a chart off screen is not drawn, only marked stale.
+    shown: Vec<bool>,
+    /// Per canvas: whether its drawing is older than the state.
+    stale: Vec<bool>,
+    /// While set, every chart counts as shown ([`Widget::draw_stale`]).
+    all_shown: bool,
     /// Test hook: fail the next redraw after its first chart.
     #[cfg(feature = "test-hooks")]
     fail_next_draw: bool,
@@ -401,6 +408,7 @@ impl Widget {
             })?;
             list.push((kind, canvas));
         }
+        let n = list.len();
         Ok(Widget {
             canvases: list,
             style: Style::default(),
@@ -415,6 +423,9 @@ impl Widget {
             kept: Vec::new(),
             vacuum: None,
             view: None,
+            shown: vec![true; n],
+            stale: vec![false; n],
+            all_shown: false,
             #[cfg(feature = "test-hooks")]
             fail_next_draw: false,
             #[cfg(feature = "test-hooks")]
@@ -422,8 +433,24 @@ impl Widget {
         })
     }
 
+    /// Whether a chart that needs the x_as(theta0) sweep is to be drawn now
+    /// (off screen, the sweep waits until it is shown: a V0 step saves it).
     fn wants_sweep(&self) -> bool {
-        self.canvases.iter().any(|(k, _)| k.needs_sweep())
+        self.canvases
+            .iter()
+            .zip(&self.shown)
+            .any(|((k, _), shown)| k.needs_sweep() && (*shown || self.all_shown))
+    }
+
+    /// Computes the sweep if a chart shown needs it and it is missing or old.
+    fn ensure_sweep(&mut self) {
+        let fits = match (&self.sweep, &self.models) {
+            (Some(s), Some(m)) => s.fits(&m.launch),
+            _ => false,
+        };
+        if !fits && self.wants_sweep() {
+            self.sweep = self.models.as_ref().map(|m| Sweep::widget(&m.launch));
+        }
     }
 
     /// Validates, recomputes, redraws; returns the solve() object.
@@ -544,6 +571,8 @@ impl Widget {
         if let Some(v) = self.vacuum {
             return self.draw_vacuum(&v, only);
         }
+        self.ensure_sweep();
+        let picked = self.pick(only);
         let (Some(scene), Some(models)) = (&self.scene, &self.models) else {
             return Ok(());
         };
@@ -558,10 +587,7 @@ impl Widget {
             text: &self.text,
             view: self.view.as_ref().map(|(v, _)| v),
         };
-        let charts = self
-            .canvases
-            .iter()
-            .filter(|(kind, _)| only.is_none_or(|o| o == *kind));
+        let charts = picked.iter().map(|&j| &self.canvases[j]);
         for (i, (kind, canvas)) in charts.enumerate() {
             #[cfg(feature = "test-hooks")]
             if i == 1 && std::mem::take(&mut self.fail_next_draw) {
@@ -589,12 +615,26 @@ impl Widget {
         Ok(())
     }
 
+    /// The canvases to draw now: `only` that chart, or every one, of those on
+    /// screen; the others selected are marked stale instead.
+    fn pick(&mut self, only: Option<ChartKind>) -> Vec<usize> {
+        let mut picked = Vec::with_capacity(self.canvases.len());
+        for (j, (kind, _)) in self.canvases.iter().enumerate() {
+            if only.is_some_and(|o| o != *kind) {
+                continue;
+            }
+            self.stale[j] = !(self.shown[j] || self.all_shown);
+            if !self.stale[j] {
+                picked.push(j);
+            }
+        }
+        picked
+    }
+
     /// With no air: the parabola on the trajectory chart, a notice on the others.
     fn draw_vacuum(&mut self, v: &Vacuum, only: Option<ChartKind>) -> Result<(), JsValue> {
-        let charts = self
-            .canvases
-            .iter()
-            .filter(|(kind, _)| only.is_none_or(|o| o == *kind));
+        let picked = self.pick(only);
+        let charts = picked.iter().map(|&j| &self.canvases[j]);
         for (kind, canvas) in charts {
             let (style, text) = (&self.style, &self.text);
             let drawn = paint(*kind, canvas, |root| {
@@ -699,6 +739,49 @@ impl Widget {
     /// Whether the trajectory chart shows a zoomed or panned window.
     pub fn zoomed(&self) -> bool {
         self.view.is_some()
+    }
+
+    /// Says whether chart `name` is on screen. A chart off screen is not drawn
+    /// (only marked stale, and the sweep it needs is not computed); shown again,
+    /// a stale chart is drawn at once. Returns whether it was drawn now.
+    ///
+    /// # Errors
+    /// If the chart cannot be drawn.
+    pub fn set_visible(&mut self, name: &str, visible: bool) -> Result<bool, JsValue> {
+        let Some(j) = self.canvases.iter().position(|(k, _)| k.name() == name) else {
+            return Ok(false);
+        };
+        self.shown[j] = visible;
+        if visible && self.stale[j] {
+            self.draw(Some(self.canvases[j].0))?;
+            return Ok(true);
+        }
+        Ok(false)
+    }
+
+    /// Draws every stale chart, on screen or not: before printing, a PNG, or
+    /// anything else that reads a chart's pixels.
+    ///
+    /// # Errors
+    /// If a chart cannot be drawn.
+    pub fn draw_stale(&mut self) -> Result<(), JsValue> {
+        let kinds: Vec<ChartKind> = self
+            .canvases
+            .iter()
+            .zip(&self.stale)
+            .filter(|(_, s)| **s)
+            .map(|((k, _), _)| *k)
+            .collect();
+        self.all_shown = true;
+        let mut result = Ok(());
+        for k in kinds {
+            result = self.draw(Some(k));
+            if result.is_err() {
+                break;
+            }
+        }
+        self.all_shown = false;
+        result
     }
 
     /// Forgets the kept flights and redraws the trajectory.

@@ -6,7 +6,7 @@ import { useEnv, withPage } from "./lib.mjs";
 const env = useEnv();
 
 /** Mean luminance (0–255) of each chart canvas. */
-const canvasLuma = (page) => page.$$eval("canvas[data-chart]", (cvs) => cvs.map((c) => {
+const canvasLuma = (page) => page.$$eval("canvas[data-chart]", (cvs) => (document.dispatchEvent(new Event("projectile-draw-all")), cvs).map((c) => {
   const { data } = c.getContext("2d").getImageData(0, 0, c.width, c.height);
   let sum = 0;
   let n = 0;

@@ -24,7 +24,7 @@ const DIST = fileURLToPath(new URL("../../dist/", import.meta.url));
 
 /**
  * An init script: `window.__pwTrap = n` makes the next n fillRect() calls on the `chart`
- * canvas trap (WebAssembly.RuntimeError: unreachable, from a real wasm `unreachable`);
+ * canvas (any chart's for "*") trap (WebAssembly.RuntimeError: unreachable, from a real wasm `unreachable`);
  * Infinity traps every time. `window.__pwTraps` counts the traps raised.
  */
 function trapInDraw(chart) {
@@ -40,7 +40,7 @@ function trapInDraw(chart) {
   window.__pwTraps = 0;
   const fillRect = CanvasRenderingContext2D.prototype.fillRect;
   CanvasRenderingContext2D.prototype.fillRect = function (...args) {
-    if (window.__pwTrap > 0 && this.canvas.dataset.chart === chart) {
+    if (window.__pwTrap > 0 && this.canvas.dataset.chart && (chart === "*" || this.canvas.dataset.chart === chart)) {
       window.__pwTrap -= 1;
       window.__pwTraps += 1;
       trap();
@@ -61,7 +61,7 @@ const readoutIs = (page, x) => page.waitForFunction((v) => document.querySelecto
 const NEVER_SHOWN = /unreachable|recursive use|RuntimeError|panicked/i;
 
 test("a wasm trap inside a draw: the page restarts the wasm, says so, keeps the last valid launch and draws the next change", () => withPage(env, {
-  before: ({ page }) => page.addInitScript(trapInDraw, "angle"),
+  before: ({ page }) => page.addInitScript(trapInDraw, "trajectory"),
   path: "",
 }, async ({ page }) => {
   const before = await canvasHashes(page);
@@ -91,7 +91,10 @@ test("a wasm trap inside a draw: the page restarts the wasm, says so, keeps the 
 }));
 
 test("a trap restarts every widget on the page together: both keep their launch and their kept flights, both draw the next change", () => withPage(env, {
-  before: ({ page }) => page.addInitScript(trapInDraw, "angle"),
+  // A window that holds both widgets whole: charts off screen are not drawn (js/lazy.js), and
+  // A's next drawing must happen to trap
+  context: { viewport: { width: 1280, height: 6000 } },
+  before: ({ page }) => page.addInitScript(trapInDraw, "*"),
 }, async ({ page }) => {
   await page.goto(new URL("examples/two-widgets.html", env.baseUrl).href);
   await page.waitForFunction(() => document.querySelectorAll('.pw[data-state="ready"]').length === 2, null, { timeout: 20000 });
@@ -104,7 +107,7 @@ test("a trap restarts every widget on the page together: both keep their launch 
   await page.evaluate(() => {
     window.__pwTrap = 1;
   });
-  // Widget A traps (its angle chart); both widgets lose their Widget and get a fresh one.
+  // Widget A traps (the first chart it draws); both widgets lose their Widget and get a fresh one.
   await a.locator("input[type=text][name=theta0]").fill("30");
   for (const w of [a, b]) {
     await w.locator("[data-alert]").filter({ hasText: en["alert.restarted"] }).waitFor();
@@ -127,7 +130,7 @@ test("a trap restarts every widget on the page together: both keep their launch 
 }));
 
 test(`a trap that comes back every time: after ${MAX_RESTARTS} restarts the page stops, says so and disables the controls`, () => withPage(env, {
-  before: ({ page }) => page.addInitScript(trapInDraw, "angle"),
+  before: ({ page }) => page.addInitScript(trapInDraw, "trajectory"),
   path: "",
 }, async ({ page }) => {
   await page.evaluate(() => {
@@ -146,7 +149,7 @@ test(`a trap that comes back every time: after ${MAX_RESTARTS} restarts the page
 test("the offline single file recovers from a trap too (a fresh copy of its inlined glue, no request)", () => withPage(env, {
   clean: false, // file:// pages: only the console and page errors are checked
   context: { offline: true },
-  before: ({ page }) => page.addInitScript(trapInDraw, "angle"),
+  before: ({ page }) => page.addInitScript(trapInDraw, "trajectory"),
 }, async ({ page, problems }) => {
   const dir = mkdtempSync(join(tmpdir(), "pw-offline-"));
   copyFileSync(join(DIST, "projectile-widget.html"), join(dir, "projectile-widget.html"));
@@ -299,7 +302,7 @@ test("a getter that re-enters set(), and an onChange that calls set(), get a cle
 }));
 
 test("solve() after a trap elsewhere still answers (from the fresh instance)", () => withPage(env, {
-  before: ({ page }) => page.addInitScript(trapInDraw, "angle"),
+  before: ({ page }) => page.addInitScript(trapInDraw, "trajectory"),
   path: "",
 }, async ({ page }) => {
   await page.evaluate(() => {

@@ -520,6 +520,7 @@ function pageCheck() {
 
     // Charts: drawn (more than one colour) at the right backing-store size.
     const dpr = window.devicePixelRatio || 1;
+    document.dispatchEvent(new Event("projectile-draw-all")); // charts off screen are drawn when needed
     for (const c of document.querySelectorAll("canvas[data-chart]")) {
       const rect = c.getBoundingClientRect();
       if (rect.width < 1 || rect.height < 1) continue; // hidden

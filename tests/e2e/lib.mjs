@@ -134,10 +134,14 @@ export function allReadouts(page) {
   return page.$$eval("[data-readout]", (els) => Object.fromEntries(els.map((e) => [e.dataset.readout, e.textContent])));
 }
 
-/** For each chart canvas: CSS size, backing size and whether it has more than one colour. */
+/**
+ * For each chart canvas: CSS size, backing size and whether it has more than one colour.
+ * Charts off screen are drawn first (the page draws only what is seen: js/lazy.js).
+ */
 export function canvasInfo(page) {
-  return page.$$eval("canvas[data-chart]", (cvs) =>
-    cvs.map((c) => {
+  return page.$$eval("canvas[data-chart]", (cvs) => {
+    document.dispatchEvent(new Event("projectile-draw-all"));
+    return cvs.map((c) => {
       const r = c.getBoundingClientRect();
       let colours = 0;
       try {
@@ -152,22 +156,23 @@ export function canvasInfo(page) {
         colours = -1;
       }
       return { chart: c.dataset.chart, cssWidth: r.width, cssHeight: r.height, width: c.width, height: c.height, colours };
-    }),
-  );
+    });
+  });
 }
 
 /** A hash of every chart canvas's pixels, keyed by chart name (to see that a chart redrew). */
 export function canvasHashes(page) {
-  return page.$$eval("canvas[data-chart]", (cvs) =>
-    Object.fromEntries(
+  return page.$$eval("canvas[data-chart]", (cvs) => {
+    document.dispatchEvent(new Event("projectile-draw-all")); // charts off screen too
+    return Object.fromEntries(
       cvs.map((c) => {
         const { data } = c.getContext("2d").getImageData(0, 0, c.width, c.height);
         let h = 2166136261;
         for (let i = 0; i < data.length; i += 3) h = Math.imul(h ^ data[i], 16777619);
         return [c.dataset.chart, h >>> 0];
       }),
-    ),
-  );
+    );
+  });
 }
 
 /** Current query parameters of the page as a plain object. */

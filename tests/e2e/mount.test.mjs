@@ -37,7 +37,10 @@ test("two widgets: own charts, unique ids, labels that resolve inside each widge
 test("changing one widget (keyboard, field, preset) leaves the other alone", () => withPage(env, { path: PAGE }, async ({ page }) => {
   const b0 = await readouts(page, "b");
   const a0 = await readouts(page, "a");
-  const bPixels = () => page.$eval("[data-example=b] canvas[data-chart=trajectory]", (c) => c.toDataURL());
+  const bPixels = () => page.$eval("[data-example=b] canvas[data-chart=trajectory]", (c) => {
+    document.dispatchEvent(new Event("projectile-draw-all"));
+    return c.toDataURL();
+  });
   const bImg = await bPixels();
   await page.focus("[data-example=a] input[type=range][name=theta0]");
   for (let i = 0; i < 5; i++) await page.keyboard.press("ArrowRight");

@@ -52,7 +52,13 @@ export class Exporter {
   }
 
   png(chart, canvas) {
-    if (!canvas || !this.widget()) return;
+    const w = this.widget();
+    if (!canvas || !w) return;
+    try {
+      w.draw_stale(); // a chart off screen is drawn before its pixels are read
+    } catch {
+      // toBlob below saves what is there; the next redraw reports the canvas
+    }
     // "trajectory-v0-120-theta0-45" -> "<chart>-v0-120-theta0-45"
     const name = `${chart}${this.fileStem().replace(/^[^-]*/, "")}.png`;
     const fail = (why) => this.fail(this.text.t("alert.png.title"), why);

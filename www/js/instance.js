@@ -1,12 +1,15 @@
 // One widget: its state, its DOM, its wasm Widget, and the modules that compose it
 // (controls, probe, kept flights, the flight in motion, presentation, export, readouts,
 // messages, the surface). mount() in ../widget.js creates it.
+import { watchContexts } from "./contexts.js";
 import { Controls } from "./controls.js";
 import { Scope, errorText } from "./dom.js";
 import { Exporter } from "./export.js";
 import { Flight } from "./flight.js";
 import { getPath } from "./format.js";
+import { guardWidget } from "./guard.js";
 import { KeptFlights } from "./kept.js";
+import { LazyCharts } from "./lazy.js";
 import { widgetMarkup } from "./markup.js";
 import { Messages } from "./messages.js";
 import { DEFAULTS, FLAGS, PARAM, launchParams } from "./params.js";
@@ -26,11 +29,6 @@ export const stateOf = (s) => ({
 
 /** After this long without the wasm, the widget says it is still loading (ms). */
 export const SLOW_LOAD_MS = 4000;
-/** A set() slower than this (ms, about three frames) counts as slow; SLOW_RUN in a row say so. */
-export const SLOW_SET_MS = 40;
-const SLOW_RUN = 3;
-/** Methods whose callers take `undefined` for "no answer" (the flight, the probe, the zoom button). */
-const QUIET = new Set(["flight_at", "probe_at", "probe_reading", "zoomed", "kept_list"]);
 
 export class Instance {
   constructor(element, { values, charts, onChange, locale }) {
@@ -45,7 +43,6 @@ export class Instance {
     this.widget = null; // the guarded wasm Widget (see guard()), null while there is none
     this.wasm = null; // the module it belongs to
     this.dark = false;
-    this.slowSets = 0;
     this.notifying = false; // inside onChange / the projectile-change event (set() is refused there)
     this.controls = null;
     this.paramsDirty = true;
@@ -116,6 +113,7 @@ export class Instance {
     });
     this.presentation.wire();
     this.flight.wire(this.canvases.trajectory);
+    this.lazy = new LazyCharts(scope, this.canvases, widget);
     this.zoom = new Zoom(scope, widget, () => this.flight.redraw());
     this.zoom.wire(this.canvases.trajectory); // before the probe: a pan stops the probe reading
     this.probe.wire(this.canvases.trajectory);
@@ -155,6 +153,7 @@ export class Instance {
     this.surface.sizeDirty = false;
     this.surface.resize(); // backing stores and pixel ratio before the first draw
     this.widget.set_pixel_ratio(this.surface.pixelRatio);
+    this.lazy.watch(); // the first drawing is of the charts on screen
     this.paramsDirty = false;
     this.compute();
     if (!this.result) this.root.dataset.state = "error";
@@ -168,34 +167,10 @@ export class Instance {
     return this.guard(raw, wasm);
   }
 
-  /**
-   * `raw` behind a proxy: a typed error passes through; any other error (a trap, or the
-   * "recursive use" of a Widget a trap left borrowed) restarts the wasm for the whole page
-   * and is thrown as a typed `restarting` error, never shown (or, for QUIET methods,
-   * answered with undefined). A Widget that was replaced is never called again.
-   */
+  /** `raw` behind the guard (guard.js): a trap restarts the wasm for the whole page. */
   guard(raw, wasm) {
     const lost = () => Object.assign(new Error(this.text.t("error.restarting")), { param: "widget", reason: "restarting" });
-    const proxy = new Proxy(raw, {
-      get: (target, prop) => {
-        const v = target[prop];
-        if (typeof v !== "function" || typeof prop !== "string" || prop.startsWith("__")) return v;
-        return (...args) => {
-          if (this.widget !== proxy && prop !== "free") {
-            if (QUIET.has(prop)) return undefined;
-            throw lost();
-          }
-          try {
-            return v.apply(target, args);
-          } catch (e) {
-            if (!isTrap(e) || prop === "free") throw e;
-            this.trapped(wasm);
-            if (QUIET.has(prop)) return undefined;
-            throw lost();
-          }
-        };
-      },
-    });
+    const proxy = guardWidget(raw, { current: () => this.widget === proxy, trapped: () => this.trapped(wasm), lost });
     return proxy;
   }
 
@@ -223,6 +198,7 @@ export class Instance {
       this.widget = w;
       w.set_pixel_ratio(this.surface.pixelRatio * this.scale);
       w.set_dark(this.dark);
+      this.lazy.apply();
       let list = [];
       for (const k of kept) {
         w.set({ ...k });
@@ -251,27 +227,12 @@ export class Instance {
     this.controls.setDisabled(true);
   }
 
-  /**
-   * A 2D canvas can lose its backing store (GPU memory reclaimed, a driver reset): the
-   * browser fires contextlost, then contextrestored with the canvas blank. Say so while
-   * it is lost, and redraw every chart once it is back.
-   */
+  /** Canvas contexts lost and restored (contexts.js): say so, then redraw everything. */
   watchContexts() {
-    const { scope, text } = this;
-    const lost = new Set();
-    for (const [chart, canvas] of Object.entries(this.canvases)) {
-      if (!canvas) continue;
-      scope.listen(canvas, "contextlost", () => {
-        lost.add(chart);
-        this.messages.alert("context", { title: text.t("alert.context_lost") });
-      });
-      scope.listen(canvas, "contextrestored", () => {
-        lost.delete(chart);
-        if (lost.size === 0) this.messages.alert("context", null);
-        this.redrawAll();
-        this.flight.redraw();
-      });
-    }
+    watchContexts(this.scope, this.canvases, this.text, this.messages, () => {
+      this.redrawAll();
+      this.flight.redraw();
+    });
   }
 
   destroy() {
@@ -363,23 +324,6 @@ export class Instance {
     this.messages.calcError(e);
   }
 
-  /**
-   * Say when set() keeps taking longer than a few frames (the charts then lag the sliders):
-   * a note, not an alert, as nothing failed (a busy or slow device does this too).
-   */
-  timed(ms) {
-    const slow = ms > SLOW_SET_MS;
-    this.slowSets = slow ? Math.max(1, this.slowSets + 1) : Math.min(-1, this.slowSets - 1);
-    const note = this.scope.$('[data-note="slow"]');
-    if (!note) return;
-    if (this.slowSets === SLOW_RUN) {
-      note.textContent = this.text.num(this.text.t("alert.slow_calc", { ms: Math.round(ms) }));
-      note.hidden = false;
-    } else if (this.slowSets === -SLOW_RUN) {
-      note.hidden = true;
-    }
-  }
-
   /** Push the current state to the widget; on failure restore the last good state. */
   compute() {
     const params = stateOf(this.state);
@@ -397,7 +341,7 @@ export class Instance {
       this.controls.sync(active());
       return;
     }
-    this.timed(performance.now() - t0);
+    this.messages.timed(performance.now() - t0);
     this.result = r;
     if (r && r.ball) {
       // k (and rho, from an altitude) as the ball gave them

@@ -3,12 +3,34 @@
 import { errorText } from "./dom.js";
 import { PARAM, problemOf, problemText } from "./params.js";
 
+/** A set() slower than this (ms, about three frames) counts as slow; SLOW_RUN in a row say so. */
+export const SLOW_SET_MS = 40;
+const SLOW_RUN = 3;
+
 export class Messages {
   constructor(scope, text) {
     this.scope = scope;
     this.text = text;
     this.shown = new Map();
     this.liveTimer = 0;
+    this.slowSets = 0; // > 0: that many slow set()s in a row; < 0: that many fast ones
+  }
+
+  /**
+   * Say when set() keeps taking longer than a few frames (the charts then lag the sliders):
+   * a note, not an alert, as nothing failed (a busy or slow device does this too).
+   */
+  timed(ms) {
+    const slow = ms > SLOW_SET_MS;
+    this.slowSets = slow ? Math.max(1, this.slowSets + 1) : Math.min(-1, this.slowSets - 1);
+    const note = this.scope.$('[data-note="slow"]');
+    if (!note) return;
+    if (this.slowSets === SLOW_RUN) {
+      note.textContent = this.text.num(this.text.t("alert.slow_calc", { ms: Math.round(ms) }));
+      note.hidden = false;
+    } else if (this.slowSets === -SLOW_RUN) {
+      note.hidden = true;
+    }
   }
 
   /** Show (or with null, clear) the error beside parameter `name`. */
