@@ -15,6 +15,20 @@ const RK4_TOLERANCE: f64 = 1e-6;
 /// (11) against the piecewise sum (10) at theta = -pi/2.
 const FORMULA_11_TOLERANCE: f64 = 1e-9;
 
+/// RK4's relative error against exact in each event quantity of one launch.
+fn rk4_errors(n: &Numeric, e: &Exact) -> [(&'static str, f64); 7] {
+    let (ea, ei) = (e.apex(), e.impact());
+    [
+        ("asymptote", rel(n.asymptote, e.asymptote())),
+        ("H", rel(n.apex.y, ea.y)),
+        ("x_a", rel(n.apex.x, ea.x)),
+        ("t_a", rel(n.apex.t, ea.t)),
+        ("L", rel(n.impact.x, ei.x)),
+        ("T", rel(n.impact.t, ei.t)),
+        ("theta_d", rel(n.impact.theta, ei.theta)),
+    ]
+}
+
 #[test]
 fn figure_4_reproduces_the_published_asymptotes() {
     // Paper, section 5: numerical integration 294.7 m, formula (11) 293.9 m, error 0.28 %.
@@ -44,18 +58,7 @@ fn formula_11_equals_the_piecewise_sum() {
 fn rk4_is_within_1e_6_of_exact_everywhere() {
     let mut worst = 0.0f64;
     for l in grid() {
-        let (n, e) = (Numeric::solve(&l), Exact::new(&l));
-        let (ea, ei) = (e.apex(), e.impact());
-        let errors = [
-            ("asymptote", rel(n.asymptote, e.asymptote())),
-            ("H", rel(n.apex.y, ea.y)),
-            ("x_a", rel(n.apex.x, ea.x)),
-            ("t_a", rel(n.apex.t, ea.t)),
-            ("L", rel(n.impact.x, ei.x)),
-            ("T", rel(n.impact.t, ei.t)),
-            ("theta_d", rel(n.impact.theta, ei.theta)),
-        ];
-        for (name, err) in errors {
+        for (name, err) in rk4_errors(&Numeric::solve(&l), &Exact::new(&l)) {
             assert!(err < RK4_TOLERANCE, "{l:?}: RK4 {name} off by {err:e}");
             worst = worst.max(err);
         }
@@ -547,17 +550,8 @@ fn claims_hold_over_the_accepted_speed_ratios_and_theta0_1e_4_to_89_999() {
         }
     }
     for l in &launches {
-        let (n, e) = (Numeric::solve(l), Exact::new(l));
-        let (ea, ei) = (e.apex(), e.impact());
-        for (name, err) in [
-            ("asymptote", rel(n.asymptote, e.asymptote())),
-            ("H", rel(n.apex.y, ea.y)),
-            ("x_a", rel(n.apex.x, ea.x)),
-            ("t_a", rel(n.apex.t, ea.t)),
-            ("L", rel(n.impact.x, ei.x)),
-            ("T", rel(n.impact.t, ei.t)),
-            ("theta_d", rel(n.impact.theta, ei.theta)),
-        ] {
+        let n = Numeric::solve(l);
+        for (name, err) in rk4_errors(&n, &Exact::new(l)) {
             assert!(err < RK4_TOLERANCE, "{l:?}: RK4 {name} off by {err:e}");
             worst[0] = worst[0].max(err);
         }

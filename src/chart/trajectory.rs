@@ -92,7 +92,30 @@ impl View {
     }
 }
 
-use super::{axes, clip_below, clip_to_box, ground_and_cliff, legend, Swatch, GREEN};
+use super::text::Text as Words;
+use super::{axes, clip_below, clip_to_box, ground_and_cliff, legend, Chart, Style, Swatch, GREEN};
+
+/// The y(x) axes on `area` (below its legend) over the window `x` by `y`, with
+/// the launch level, and from a height the cliff and the ground at y = `ground`:
+/// shared by the trajectory chart and its no-air version (`vacuum.rs`).
+pub fn xy_axes<'a, DB: DrawingBackend + 'a>(
+    area: &'a DrawingArea<DB, Shift>,
+    (style, text): (&Style, &Words),
+    narrow: bool,
+    (x, y): (&Range<f64>, &Range<f64>),
+    ground: f64,
+) -> Result<Chart<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let mut chart = axes(
+        area,
+        style,
+        text,
+        narrow,
+        (x.clone(), y.clone()),
+        (text.get("chart.axis.x"), text.get("chart.axis.y")),
+    )?;
+    ground_and_cliff(&mut chart, style, (x, y), ground)?;
+    Ok(chart)
+}
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -220,16 +243,7 @@ pub fn draw<DB: DrawingBackend>(
         ));
     }
     let area = legend(root, style, &entries)?;
-    let mut chart = axes(
-        &area,
-        style,
-        text,
-        narrow,
-        (xr.clone(), yr.clone()),
-        (text.get("chart.axis.x"), text.get("chart.axis.y")),
-    )?;
-
-    ground_and_cliff(&mut chart, style, (&xr, &yr), ground)?;
+    let mut chart = xy_axes(&area, (style, text), narrow, (&xr, &yr), ground)?;
 
     let floor = yr.start;
     let dot = style.px(if narrow { 2.0 } else { 2.5 });

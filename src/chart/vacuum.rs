@@ -3,8 +3,8 @@
 //! says why it has nothing to draw.
 
 use super::text::Text;
-use super::trajectory::Frame;
-use super::{axes, ground_and_cliff, legend, Style, Swatch};
+use super::trajectory::{xy_axes, Frame};
+use super::{legend, Style, Swatch};
 use crate::physics::vacuum::Vacuum;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -50,15 +50,7 @@ pub fn draw<DB: DrawingBackend>(
         ));
     }
     let area = legend(root, style, &entries)?;
-    let mut chart = axes(
-        &area,
-        style,
-        text,
-        narrow,
-        (xr.clone(), yr.clone()),
-        (text.get("chart.axis.x"), text.get("chart.axis.y")),
-    )?;
-    ground_and_cliff(&mut chart, style, (&xr, &yr), ground)?;
+    let mut chart = xy_axes(&area, (style, text), narrow, (&xr, &yr), ground)?;
     chart.draw_series(LineSeries::new(path, style.line(line, 2.5)))?;
     let marker = style.px(6.0) as i32;
     chart.draw_series(std::iter::once(TriangleMarker::new(
