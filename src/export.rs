@@ -1,9 +1,9 @@
 //! Data export for lab reports: the trajectory as CSV.
 
+use crate::digits::fixed;
 use crate::physics::vacuum::Vacuum;
 use crate::physics::Models;
 use crate::schema::{Param, Values};
-use std::fmt::Write;
 
 /// The header of the vacuum CSV: no drag, so no second model.
 pub const VACUUM_CSV_HEADER: &str = "t_s,x_m,y_m,V_m_per_s,theta_deg";
@@ -13,8 +13,10 @@ pub fn vacuum_csv(v: &Vacuum) -> String {
     let mut out = String::from(VACUUM_CSV_HEADER);
     out.push('\n');
     for s in v.samples(200) {
-        let [t, x, y, speed, theta] = s.map(|a| if a.abs() < 1e-12 { 0.0 } else { a + 0.0 });
-        let _ = writeln!(out, "{t:.6},{x:.6},{y:.6},{speed:.6},{theta:.6}");
+        row(
+            &mut out,
+            s.map(|a| if a.abs() < 1e-12 { 0.0 } else { a + 0.0 }),
+        );
     }
     out
 }
@@ -45,21 +47,23 @@ pub fn trajectory_csv(models: &Models) -> String {
             .analytic
             .state(s.theta)
             .map(|v| if v.abs() < 1e-12 { 0.0 } else { v + 0.0 });
-        // Writing to a String cannot fail.
-        let _ = writeln!(
-            out,
-            "{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}",
-            s.t,
-            s.x,
-            s.y,
-            s.v,
-            s.theta.to_degrees(),
-            a[0],
-            a[1],
-            a[2]
+        row(
+            &mut out,
+            [s.t, s.x, s.y, s.v, s.theta.to_degrees(), a[0], a[1], a[2]],
         );
     }
     out
+}
+
+/// One CSV line: the values with 6 decimals (`{:.6}`), comma-separated.
+fn row<const N: usize>(out: &mut String, values: [f64; N]) {
+    for (i, v) in values.into_iter().enumerate() {
+        if i > 0 {
+            out.push(',');
+        }
+        out.push_str(&fixed(v, 6));
+    }
+    out.push('\n');
 }
 
 /// The download name, e.g. `trajectory-v0-120-theta0-45.csv`, and
@@ -87,7 +91,7 @@ fn file_name(stem: &str, v: &Values) -> String {
 }
 
 fn compact(v: f64) -> String {
-    let s = format!("{v:.3}");
+    let s = fixed(v, 3);
     s.trim_end_matches('0')
         .trim_end_matches('.')
         .replace('.', "_")

@@ -3,6 +3,7 @@
 //! midair", drawn on HTML canvases.
 //!
 //! Layers, from the bottom (each uses only those above it in this list):
+//! - [`digits`]: numbers as text (the browser's number printing on wasm32, for size);
 //! - [`schema`]: every launch parameter defined once (name, unit, default, ranges);
 //! - [`physics`]: pure math (analytic formulas, RK4, exact quadrature), no browser;
 //! - [`solution`]: the serde schema shared by `examples/solve` and the JS `solve()`;
@@ -15,6 +16,7 @@
 pub mod chart;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod codegen;
+pub mod digits;
 pub mod export;
 pub mod physics;
 pub mod probe;

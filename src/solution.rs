@@ -17,6 +17,7 @@ use crate::physics::analytic::Coefficients;
 use crate::physics::ball::{BallError, Regime, Resolved};
 use crate::physics::literature::{formula_12, formula_13};
 use crate::physics::optimum::Optimum;
+use crate::physics::params::Shown;
 use crate::physics::vacuum::Vacuum;
 use crate::physics::{Impact, Launch, Models, ParamError, Point, Reason, Trajectory};
 use crate::schema::{Interval, Values};
@@ -241,7 +242,9 @@ impl fmt::Display for SolveError {
                 theta0,
             } => write!(
                 f,
-                "at[{index}] must be in (-90, {theta0}] degrees (theta0), got {value}"
+                "at[{index}] must be in (-90, {}] degrees (theta0), got {}",
+                Shown(*theta0),
+                Shown(*value)
             ),
             SolveError::TooMany { given } => {
                 write!(f, "at must hold at most {MAX_AT} angles, got {given}")

@@ -118,7 +118,7 @@ impl Text {
 
     /// `x` with `decimals` decimals and the catalog's decimal separator.
     pub fn num(&self, x: f64, decimals: usize) -> String {
-        self.decimal(format!("{x:.decimals$}"))
+        self.decimal(crate::digits::fixed(x, decimals))
     }
 
     /// A formatted number with its decimal point as the catalog's separator.

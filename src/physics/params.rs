@@ -235,11 +235,11 @@ impl fmt::Display for Shown {
             });
         }
         let a = self.0.abs();
-        if a.is_finite() && a != 0.0 && !(1e-4..1e6).contains(&a) {
-            write!(f, "{:e}", self.0)
+        f.write_str(&if a.is_finite() && a != 0.0 && !(1e-4..1e6).contains(&a) {
+            crate::digits::shortest_sci(self.0)
         } else {
-            write!(f, "{}", self.0)
-        }
+            crate::digits::shortest(self.0)
+        })
     }
 }
 
