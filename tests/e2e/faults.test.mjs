@@ -229,7 +229,8 @@ test("a solve slower than a frame: input stays live, the last value is drawn, an
 }));
 
 test("widget.js that cannot load: a notice appears by CSS within a few seconds instead of 'loading'", () => withPage(env, {
-  before: ({ page }) => page.route("**/widget.js", (route) => route.fulfill({ status: 404, body: "" })),
+  // dist/index.html loads the page's bundle (js/page.js, xtask/npm/pack.mjs); www/ loads widget.js.
+  before: ({ page }) => page.route(/\/(widget|js\/page)\.js$/, (route) => route.fulfill({ status: 404, body: "" })),
   clean: false, // the 404 is deliberate
 }, async ({ page, problems }) => {
   const t0 = Date.now();

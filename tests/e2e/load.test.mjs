@@ -120,3 +120,36 @@ test("a friendly message when WebAssembly cannot be loaded", () => withPage(env,
   assert.equal(await page.isDisabled("input[type=range][name=v0]"), true);
   assert.deepEqual(problems.page, [], "no uncaught errors");
 }));
+
+// The size budget (README, Size) counts the files dist/index.html names, as `cargo xtask dist`
+// lists them: the page must load exactly those, the page's bundle and its shared chunk
+// (xtask/npm/pack.mjs), not the single modules.
+test("the page loads exactly the files its head names: two stylesheets, the page's bundle and its chunk, the glue, the wasm", () => withPage(env, {
+  before: ({ page }) => {
+    page.__loaded = [];
+    page.on("request", (r) => page.__loaded.push(new URL(r.url()).pathname.replace(/^\//, "")));
+  },
+  path: "",
+}, async ({ page }) => {
+  const named = await page.evaluate(() => [...new Set([...document.querySelectorAll("head link[href], head script[src]")]
+    .map((e) => e.getAttribute("href") ?? e.getAttribute("src")).filter((u) => !u.includes(":")))]);
+  const loaded = page.__loaded.filter((p) => p !== "" && p !== "index.html");
+  assert.deepEqual([...new Set(loaded)].sort(), [...named].sort());
+  if (named.includes("js/page.js")) {
+    assert.equal(named.filter((u) => /^js\/shared-\w+\.js$/.test(u)).length, 1, `one shared chunk: ${named}`);
+    assert.ok(!loaded.some((p) => /^js\/(params|text|instance)\.js$/.test(p)), "no single module");
+  }
+}));
+
+test("widget.js imported by a page script is the page's own code: no second copy of the modules, one wasm", () => withPage(env, { path: "" }, async ({ page }) => {
+  const got = await page.evaluate(async () => {
+    const files = () => performance.getEntriesByType("resource").map((e) => new URL(e.name).pathname.replace(/^\//, ""));
+    const before = new Set(files());
+    const { solve } = await import("./widget.js");
+    const r = await solve({ v0: 120, theta0: 45, k: 0.000625, g: 9.81 });
+    return { added: files().filter((f) => !before.has(f)).sort(), x: r.asymptote.analytic.toFixed(1) };
+  });
+  // dist/: widget.js re-exports js/widget.js, whose code is the page's shared chunk.
+  const expected = (await page.$('head link[href="js/page.js"]')) ? ["js/widget.js", "widget.js"] : [];
+  assert.deepEqual(got, { added: expected, x: "293.9" });
+}));

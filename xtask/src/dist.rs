@@ -81,9 +81,13 @@ pub fn dist() -> Result<()> {
     let www = www_dir();
     if www.is_dir() {
         copy_dir(&www, &dist).map_err(|e| format!("copying {}: {e}", www.display()))?;
-        match (tools::bundle(), tools::minify()) {
-            (Some(mut bundle), Some(mut minify)) => {
+        let scripts = ["bundle.mjs", "pack.mjs", "minify.mjs"].map(tools::esbuild_script);
+        match scripts {
+            [Some(mut bundle), Some(mut pack), Some(mut minify)] => {
+                // In this order: the self-contained builds from the single modules, then
+                // the page's bundles (index.html loads js/page.js), then the minifier.
                 util::run(bundle.arg(&dist))?;
+                util::run(pack.arg(&dist))?;
                 util::run(minify.arg(&dist))?;
                 // The course-platform packages, made from dist/standalone/.
                 for script in PACKAGERS {
@@ -199,9 +203,67 @@ fn print_sizes(dist: &Path) -> Result<()> {
         raw_total,
         fmt_opt(gz_total)
     );
+    let html = dist.join("index.html");
+    if let Ok(source) = fs::read_to_string(&html) {
+        let (mut raw, mut gz) = (fs::metadata(&html)?.len(), gzip_size(&html));
+        let loads = page_loads(&source);
+        for rel in &loads {
+            let path = dist.join(rel);
+            raw += fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
+            gz = gz.zip(gzip_size(&path)).map(|(a, b)| a + b);
+        }
+        println!(
+            "{:<40} {:>10} {:>10}   (index.html, {})\n",
+            "default English page",
+            raw,
+            fmt_opt(gz),
+            loads.join(", ")
+        );
+    }
     Ok(())
+}
+
+/// The files `index.html` loads: its stylesheets, preloads and script, in order,
+/// once each (an e2e test checks that the page loads exactly these).
+fn page_loads(html: &str) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for tag in html
+        .split('<')
+        .filter(|t| t.starts_with("link ") || t.starts_with("script "))
+    {
+        let attr = if tag.starts_with("link ") {
+            "href=\""
+        } else {
+            "src=\""
+        };
+        let Some(start) = tag.find(attr).map(|i| i + attr.len()) else {
+            continue;
+        };
+        let Some(len) = tag[start..].find('"') else {
+            continue;
+        };
+        let url = &tag[start..start + len];
+        if !url.contains(':') && !out.iter().any(|u| u == url) {
+            out.push(url.to_owned());
+        }
+    }
+    out
 }
 
 fn fmt_opt(n: Option<u64>) -> String {
     n.map_or_else(|| "n/a".to_owned(), |n| n.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_page_loads_what_its_head_names() {
+        let html = r#"<link rel="icon" href="data:,"><link rel="stylesheet" href="style.css">
+<link rel="modulepreload" href="js/page.js"><link rel="preload" href="pkg/a.wasm" as="fetch">
+<script type="module" src="js/page.js"></script>"#;
+        assert_eq!(
+            super::page_loads(html),
+            ["style.css", "js/page.js", "pkg/a.wasm"]
+        );
+    }
 }

@@ -132,21 +132,15 @@ pub fn wasm_opt() -> Option<Command> {
     Some(cmd)
 }
 
-/// `node xtask/npm/minify.mjs`, which minifies dist/'s JS and CSS with the
-/// pinned esbuild, or `None` (dist/ then stays unminified) if npm cannot provide it.
-pub fn minify() -> Option<Command> {
+/// `node xtask/npm/SCRIPT`, a build script on the pinned esbuild, or `None`
+/// (dist/ then stays unbundled and unminified) if npm cannot provide esbuild:
+/// `bundle.mjs` (the self-contained builds: dist/standalone/, the offline
+/// page), `pack.mjs` (the page and widget.js as one module each), `minify.mjs`
+/// (every JS and CSS file, one by one).
+pub fn esbuild_script(script: &str) -> Option<Command> {
     npm_tool("node_modules/esbuild/package.json")?;
     let mut cmd = Command::new("node");
-    cmd.arg(util::root().join("xtask/npm/minify.mjs"));
-    Some(cmd)
-}
-
-/// `node xtask/npm/bundle.mjs`: the self-contained builds (dist/standalone/,
-/// dist/projectile-widget.html), or `None` if npm cannot provide esbuild.
-pub fn bundle() -> Option<Command> {
-    npm_tool("node_modules/esbuild/package.json")?;
-    let mut cmd = Command::new("node");
-    cmd.arg(util::root().join("xtask/npm/bundle.mjs"));
+    cmd.arg(util::root().join("xtask/npm").join(script));
     Some(cmd)
 }
 
