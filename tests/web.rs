@@ -175,6 +175,20 @@ fn invalid_input_throws_an_error_naming_the_parameter() {
             "v0 must be a number (m/s), got \"abc\"",
         ),
         (
+            obj(&[
+                ("v0", "1\"\\\n\u{7}é".into()),
+                ("theta0", 45.0.into()),
+                ("k", 0.001.into()),
+            ]),
+            // As Rust's {:?} quotes it.
+            "v0 must be a number (m/s), got \"1\\\"\\\\\\n\\u{7}é\"",
+        ),
+        (
+            launch(1e-300, 45.0),
+            "v0 = 1e-300 m/s with k = 0.000625 s^2/m^2 gives v0 * sqrt(k) = V0/V_term = 2.5e-302, \
+             outside the supported range [1e-4, 1e4]",
+        ),
+        (
             obj(&[("v0", 120.0.into()), ("theta0", 45.0.into())]),
             "k must be a number (s^2/m^2), got nothing",
         ),
