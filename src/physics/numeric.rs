@@ -177,24 +177,46 @@ impl Numeric {
     /// Integrates with step fraction `eps`; `keep_samples = false` stores only
     /// the events and the asymptote (for sweeps).
     pub fn solve_with(launch: &Launch, eps: f64, keep_samples: bool) -> Self {
-        Self::integrate(launch, eps, EVENT_FRACTION, keep_samples)
+        Self::integrate(launch, eps, EVENT_FRACTION, keep_samples, false)
     }
 
     /// Integrates with every step `factor` times the default one: the step
     /// fraction [`STEP_FRACTION`] and the cap before the impact
-    /// ([`EVENT_FRACTION`]) both scaled, stopping as [`Numeric::solve`] does.
-    /// `factor = 1` is [`Numeric::solve`] without the samples. For the
-    /// work-precision diagram of `benches/physics.rs`.
-    pub fn solve_with_step(launch: &Launch, factor: f64) -> Self {
+    /// ([`EVENT_FRACTION`]) both scaled, stopping as [`Numeric::solve`] does;
+    /// `keep_samples` as in [`Numeric::solve_with`]. `factor = 1` with
+    /// `keep_samples` is [`Numeric::solve`]. For the work-precision diagrams of
+    /// `benches/physics.rs`.
+    pub fn solve_with_step(launch: &Launch, factor: f64, keep_samples: bool) -> Self {
         Self::integrate(
             launch,
             factor * STEP_FRACTION,
             factor * EVENT_FRACTION,
+            keep_samples,
             false,
         )
     }
 
-    fn integrate(launch: &Launch, eps: f64, event_fraction: f64, keep_samples: bool) -> Self {
+    /// [`Numeric::solve_with_step`] with the samples, stopped at the step that
+    /// crosses the ground: the flight alone (the apex and the impact as usual,
+    /// the asymptote NaN). For the work-precision diagram of the flight in
+    /// `benches/physics.rs`.
+    pub fn solve_flight_with_step(launch: &Launch, factor: f64) -> Self {
+        Self::integrate(
+            launch,
+            factor * STEP_FRACTION,
+            factor * EVENT_FRACTION,
+            true,
+            true,
+        )
+    }
+
+    fn integrate(
+        launch: &Launch,
+        eps: f64,
+        event_fraction: f64,
+        keep_samples: bool,
+        flight_only: bool,
+    ) -> Self {
         let sys = System {
             g: launch.g(),
             k: launch.k(),
@@ -257,7 +279,10 @@ impl Numeric {
             if keep_samples {
                 samples.push(sample(t, &s));
             }
-            if s.theta <= VERTICAL || tail(&s) <= TAIL_TOLERANCE * s.x {
+            if s.theta <= VERTICAL
+                || tail(&s) <= TAIL_TOLERANCE * s.x
+                || (flight_only && impact.is_some())
+            {
                 break;
             }
         }
@@ -289,12 +314,15 @@ impl Numeric {
         };
         Numeric {
             samples,
-            asymptote: s.x
-                + if s.theta <= VERTICAL {
+            asymptote: if flight_only && impact.is_some() {
+                f64::NAN
+            } else {
+                s.x + if s.theta <= VERTICAL {
                     vertical_tail(&s)
                 } else {
                     tail(&s)
-                },
+                }
+            },
             apex: apex.unwrap_or(nan_point),
             impact: impact.unwrap_or(Impact {
                 x: f64::NAN,
@@ -302,5 +330,26 @@ impl Numeric {
                 theta: f64::NAN,
             }),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The flight alone is the full run cut after the impact: the same apex,
+    /// impact and samples up to there, the last sample below the ground.
+    #[test]
+    fn flight_only_stops_after_the_impact_with_the_same_events() {
+        let l = Launch::figure_4();
+        let full = Numeric::solve(&l);
+        let flight = Numeric::solve_flight_with_step(&l, 1.0);
+        assert_eq!(flight.impact, full.impact);
+        assert_eq!(flight.apex, full.apex);
+        assert!(flight.asymptote.is_nan());
+        let n = flight.samples.len();
+        assert!(n < full.samples.len() / 2, "{n} of {}", full.samples.len());
+        assert_eq!(flight.samples[..], full.samples[..n]);
+        assert!(flight.samples[n - 1].y <= 0.0 && flight.samples[n - 2].y > 0.0);
     }
 }

@@ -1,7 +1,10 @@
-//! `cargo xtask bench [--port N] [--browser]`: the native criterion benches
-//! (which also write docs/work-precision.svg), then the browser bench
-//! (tests/e2e/bench.mjs) against dist/ served on 127.0.0.1:N (0, the default,
-//! picks a free port). `--browser` runs only the browser bench.
+//! `cargo xtask bench [--port N] [--browser | --lighthouse]`: the native
+//! criterion benches (which also write docs/work-precision.svg and
+//! docs/work-precision-trajectory.svg), then the browser bench
+//! (tests/e2e/bench.mjs) and Lighthouse (tests/lighthouse/lighthouse.mjs, its
+//! default mobile profile) against dist/ served on 127.0.0.1:N (0, the default,
+//! picks a free port). `--browser` runs only the browser bench and Lighthouse,
+//! `--lighthouse` only Lighthouse.
 
 use std::process::Command;
 
@@ -13,11 +16,13 @@ use crate::{dist, serve, tools};
 pub struct Options {
     /// The port dist/ is served on for the browser bench (0: any free one).
     pub port: u16,
-    /// Skip `cargo bench` (and so the work-precision diagram).
+    /// Skip `cargo bench` (and so the work-precision diagrams).
     pub browser_only: bool,
+    /// Run only Lighthouse (no `cargo bench`, no tests/e2e/bench.mjs).
+    pub lighthouse_only: bool,
 }
 
-/// Parses `[--port N | --port=N] [--browser]`.
+/// Parses `[--port N | --port=N] [--browser] [--lighthouse]`.
 pub fn parse(args: &[String]) -> Result<Options> {
     let mut options = Options::default();
     let mut args = args.iter();
@@ -25,6 +30,10 @@ pub fn parse(args: &[String]) -> Result<Options> {
         let port = match arg.as_str() {
             "--browser" => {
                 options.browser_only = true;
+                continue;
+            }
+            "--lighthouse" => {
+                options.lighthouse_only = true;
                 continue;
             }
             "--port" => args.next().ok_or("--port needs a value")?.as_str(),
@@ -41,27 +50,67 @@ pub fn parse(args: &[String]) -> Result<Options> {
 }
 
 pub fn bench(options: &Options) -> Result<()> {
-    if !options.browser_only {
+    if !options.browser_only && !options.lighthouse_only {
         util::run(util::cargo().args(["bench", "-p", "projectile-widget"]))?;
     }
 
     let root = util::root();
-    if !root.join("tests/e2e/bench.mjs").is_file() {
+    let bench_mjs = !options.lighthouse_only && root.join("tests/e2e/bench.mjs").is_file();
+    if !options.lighthouse_only && !bench_mjs {
         println!("note: tests/e2e/bench.mjs does not exist; skipping the browser bench");
+    }
+    let lighthouse = if root.join("tests/lighthouse/lighthouse.mjs").is_file() {
+        lighthouse_installed()
+    } else {
+        println!("note: tests/lighthouse/lighthouse.mjs does not exist; skipping Lighthouse");
+        false
+    };
+    if !bench_mjs && !lighthouse {
         return Ok(());
     }
     let browser = tools::ensure_chromium()?;
-    tools::ensure_node_modules(&root.join("tests/e2e"))?;
     dist::dist()?;
     let (addr, _handle) = serve::spawn(dist::dist_dir(), options.port)?;
     let base_url = format!("http://{addr}/");
-    println!("Serving dist/ at {base_url} for the browser bench");
-    let mut node = Command::new("node");
-    node.arg("tests/e2e/bench.mjs")
-        .current_dir(&root)
-        .env("BASE_URL", &base_url)
-        .env("CHROMIUM", &browser.chromium);
-    util::run(&mut node)
+    let node = |script: &str| {
+        let mut node = Command::new("node");
+        node.arg(script)
+            .current_dir(&root)
+            .env("BASE_URL", &base_url)
+            .env("CHROMIUM", &browser.chromium);
+        util::run(&mut node)
+    };
+    if bench_mjs {
+        tools::ensure_node_modules(&root.join("tests/e2e"))?;
+        println!("Serving dist/ at {base_url} for the browser bench");
+        node("tests/e2e/bench.mjs")?;
+    }
+    if lighthouse {
+        println!("Lighthouse (default mobile profile) on {base_url}");
+        node("tests/lighthouse/lighthouse.mjs")?;
+    }
+    Ok(())
+}
+
+/// Whether `tests/lighthouse/node_modules` has the Lighthouse pinned in
+/// `tests/lighthouse/package.json` (12.2.3, the version issue 13 measured),
+/// installing it there with `npm ci --ignore-scripts` when missing; false (with a
+/// note) if npm cannot install it. A package directory of its own, so that the e2e tests do not
+/// install Lighthouse's 146 packages.
+fn lighthouse_installed() -> bool {
+    let dir = util::root().join("tests/lighthouse");
+    let cli = dir.join("node_modules/lighthouse/cli/index.js");
+    if !cli.is_file() {
+        println!("installing Lighthouse with npm in {}", dir.display());
+        let mut npm = Command::new("npm");
+        npm.args(["ci", "--ignore-scripts", "--no-audit", "--no-fund"])
+            .current_dir(&dir);
+        if let Err(err) = util::run(&mut npm) {
+            println!("note: could not install Lighthouse ({err}); skipping it");
+            return false;
+        }
+    }
+    cli.is_file()
 }
 
 #[cfg(test)]
@@ -76,7 +125,11 @@ mod tests {
     fn parses_the_port_and_the_browser_flag() {
         assert_eq!(parse(&[]).unwrap(), Options::default());
         let o = parse(&args(&["--port", "8123", "--browser"])).unwrap();
-        assert_eq!((o.port, o.browser_only), (8123, true));
+        assert_eq!(
+            (o.port, o.browser_only, o.lighthouse_only),
+            (8123, true, false)
+        );
+        assert!(parse(&args(&["--lighthouse"])).unwrap().lighthouse_only);
         assert_eq!(parse(&args(&["--port=9000"])).unwrap().port, 9000);
         assert!(parse(&args(&["--port"])).is_err());
         assert!(parse(&args(&["--port", "70000"])).is_err());

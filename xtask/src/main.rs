@@ -30,11 +30,13 @@ Commands:
                             random UI actions (tests/e2e/fuzz.mjs; default 500
                             actions, a checkpoint every 25, a random seed that is
                             printed); a soak is --actions 5000
-  bench [--port N] [--browser]
+  bench [--port N] [--browser | --lighthouse]
                             cargo bench (criterion; also writes
-                            docs/work-precision.svg), then tests/e2e/bench.mjs
+                            docs/work-precision*.svg), then tests/e2e/bench.mjs
+                            and Lighthouse (tests/lighthouse/lighthouse.mjs)
                             against dist/ served on port N (default: a free
-                            one); --browser runs only the browser bench
+                            one); --browser runs only the browser bench and
+                            Lighthouse, --lighthouse only Lighthouse
   figures [--check]         cargo run --release --example figures -- docs/figures;
                             --check draws them elsewhere and fails if docs/figures differs
   schema [--check]          Write www/js/schema.js from the Rust schema (src/schema.rs);
