@@ -1,12 +1,13 @@
 //! x(theta) over (-90 deg, theta0]: RK4 line against the analytic (10) dots,
 //! with the asymptote (the paper's Figure 4, left).
 
+use super::Dashes;
 use super::{axes, legend, level_line, model_pair, padded, DrawResult, Input, Swatch};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// Draws the angle chart.
-pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, input: &Input) -> DrawResult<DB> {
+pub fn draw<DB: Dashes>(root: &DrawingArea<DB, Shift>, input: &Input) -> DrawResult<DB> {
     let Input {
         scene, style, text, ..
     } = *input;

@@ -2,11 +2,12 @@
 //! (-90 deg, theta1], with theta1 marked (the paper's Figure 3).
 
 use super::{axes, legend, padded, DrawResult, Input, Swatch};
+use super::{dashed, Dash, Dashes};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// Draws the approximation chart.
-pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, input: &Input) -> DrawResult<DB> {
+pub fn draw<DB: Dashes>(root: &DrawingArea<DB, Shift>, input: &Input) -> DrawResult<DB> {
     let Input {
         scene, style, text, ..
     } = *input;
@@ -48,12 +49,12 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, input: &Input) ->
         (xr, yr.clone()),
         (text.get("chart.axis.theta"), text.get("chart.axis.f")),
     )?;
-    chart.draw_series(DashedLineSeries::new(
+    dashed(
+        &mut chart,
         [(scene.theta1, yr.start), (scene.theta1, yr.end)],
-        style.px(4.0),
-        style.px(4.0),
+        Dash::new(style.px(4.0), style.px(4.0)),
         style.line(muted, 1.0),
-    ))?;
+    )?;
     chart.draw_series(std::iter::once(Text::new(
         text.fill(
             "chart.approximation.theta1",
@@ -66,17 +67,17 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, input: &Input) ->
         scene.f_exact.iter().copied(),
         style.line(fg, 2.0),
     ))?;
-    chart.draw_series(DashedLineSeries::new(
+    dashed(
+        &mut chart,
         scene.f2.iter().copied(),
-        style.px(6.0),
-        style.px(4.0),
+        Dash::new(style.px(6.0), style.px(4.0)),
         style.line(c2, 2.5),
-    ))?;
-    chart.draw_series(DashedLineSeries::new(
+    )?;
+    dashed(
+        &mut chart,
         scene.f3.iter().copied(),
-        style.px(2.0),
-        style.px(3.0),
+        Dash::new(style.px(2.0), style.px(3.0)),
         style.line(c3, 3.0),
-    ))?;
+    )?;
     root.present()
 }

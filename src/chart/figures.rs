@@ -15,6 +15,7 @@
 use super::scene::spaced;
 use super::text::Text;
 use super::{clip_to_box, legend, Style, Swatch, GREEN, VERMILLION};
+use super::{dashed, Dash, Dashes};
 use crate::physics::analytic::{alphas, Analytic};
 use crate::physics::drag::f;
 use crate::physics::numeric::{Numeric, Sample, STEP_FRACTION};
@@ -775,7 +776,7 @@ pub fn all(text: &Text) -> Result<Vec<Figure>, ParamError> {
 ///
 /// # Errors
 /// The backend's error.
-pub fn draw<DB: DrawingBackend>(
+pub fn draw<DB: Dashes>(
     root: &DrawingArea<DB, Shift>,
     figure: &Figure,
     style: &Style,
@@ -815,7 +816,7 @@ fn pieces(points: &[(f64, f64)], x: &Range<f64>, y: &Range<f64>) -> Vec<Vec<(f64
         .collect()
 }
 
-fn panel<DB: DrawingBackend>(
+fn panel<DB: Dashes>(
     area: &DrawingArea<DB, Shift>,
     p: &Panel,
     style: &Style,
@@ -896,12 +897,12 @@ fn panel<DB: DrawingBackend>(
                     (2.0, 3.0)
                 };
                 for line in pieces(&s.points, x, y) {
-                    chart.draw_series(DashedLineSeries::new(
+                    dashed(
+                        &mut chart,
                         line,
-                        style.px(on),
-                        style.px(off),
+                        Dash::new(style.px(on), style.px(off)),
                         style.line(c, w),
-                    ))?;
+                    )?;
                 }
             }
             Pen::Dots(c, r) => {

@@ -10,6 +10,8 @@
 
 pub mod angle;
 pub mod approximation;
+pub mod batch;
+pub mod dash;
 // The paper's figures for `cargo xtask figures` (native only: the page never draws them).
 #[cfg(not(target_arch = "wasm32"))]
 pub mod figures;
@@ -19,6 +21,8 @@ pub mod sweep;
 pub mod text;
 pub mod trajectory;
 pub mod vacuum;
+
+pub use dash::{dashed, Dash, DashedPath, Dashes};
 
 use crate::physics::optimum::Optimum;
 use crate::physics::sweep::Sweep;
@@ -90,11 +94,7 @@ impl ChartKind {
     ///
     /// # Errors
     /// The backend's error.
-    pub fn draw<DB: DrawingBackend>(
-        self,
-        root: &DrawingArea<DB, Shift>,
-        input: &Input,
-    ) -> Drawn<DB> {
+    pub fn draw<DB: Dashes>(self, root: &DrawingArea<DB, Shift>, input: &Input) -> Drawn<DB> {
         match self {
             ChartKind::Trajectory => trajectory::draw(root, input).map(Some),
             ChartKind::Angle => angle::draw(root, input).map(|()| None),
@@ -234,7 +234,7 @@ impl Style {
         }
     }
     /// Whether the area is narrow (under 480 CSS px): fewer ticks, smaller type.
-    pub fn narrow<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> bool {
+    pub fn narrow<DB: Dashes>(&self, root: &DrawingArea<DB, Shift>) -> bool {
         (root.dim_in_pixel().0 as f64) < 480.0 * self.scale
     }
 }
@@ -272,6 +272,38 @@ pub fn clip_below(points: &[(f64, f64)], floor: f64) -> Vec<(f64, f64)> {
     out
 }
 
+/// The part of segment a-b inside the window `x` by `y`, as the parameters
+/// (t0, t1) of its ends (0 at a, 1 at b), if any (Liang-Barsky).
+pub fn segment_in_box(
+    (x0, y0): (f64, f64),
+    (x1, y1): (f64, f64),
+    x: &Range<f64>,
+    y: &Range<f64>,
+) -> Option<(f64, f64)> {
+    let (dx, dy) = (x1 - x0, y1 - y0);
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (p, q) in [
+        (-dx, x0 - x.start),
+        (dx, x.end - x0),
+        (-dy, y0 - y.start),
+        (dy, y.end - y0),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let r = q / p;
+            if p < 0.0 {
+                t0 = t0.max(r);
+            } else {
+                t1 = t1.min(r);
+            }
+        }
+    }
+    (t0 <= t1).then_some((t0, t1))
+}
+
 /// The pieces of the polyline `points` inside the box `x` by `y`, each cut
 /// where it crosses the box's edge (Liang-Barsky, segment by segment): what a
 /// zoomed window shows of a curve (plotters draws outside its range otherwise).
@@ -281,31 +313,10 @@ pub fn clip_to_box(points: &[(f64, f64)], x: &Range<f64>, y: &Range<f64>) -> Vec
     for w in points.windows(2) {
         let ((x0, y0), (x1, y1)) = (w[0], w[1]);
         let (dx, dy) = (x1 - x0, y1 - y0);
-        let (mut t0, mut t1) = (0.0f64, 1.0f64);
-        let mut inside = true;
-        for (p, q) in [
-            (-dx, x0 - x.start),
-            (dx, x.end - x0),
-            (-dy, y0 - y.start),
-            (dy, y.end - y0),
-        ] {
-            if p == 0.0 {
-                if q < 0.0 {
-                    inside = false;
-                }
-            } else {
-                let r = q / p;
-                if p < 0.0 {
-                    t0 = t0.max(r);
-                } else {
-                    t1 = t1.min(r);
-                }
-            }
-        }
-        if !inside || t0 > t1 {
+        let Some((t0, t1)) = segment_in_box(w[0], w[1], x, y) else {
             open = false;
             continue;
-        }
+        };
         // The ends themselves where they are inside (x0 + 1 * dx may not be x1).
         let a = if t0 == 0.0 {
             w[0]
@@ -328,7 +339,7 @@ pub fn clip_to_box(points: &[(f64, f64)], x: &Range<f64>, y: &Range<f64>) -> Vec
 
 /// The chart's axes on `area`: data ranges, label areas sized for the width,
 /// and the mesh with its axis descriptions. Shared by every chart.
-pub fn axes<'a, DB: DrawingBackend + 'a>(
+pub fn axes<'a, DB: Dashes + 'a>(
     area: &'a DrawingArea<DB, Shift>,
     style: &Style,
     text: &text::Text,
@@ -366,7 +377,7 @@ pub type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, Ranged
 /// The launch level (a thin line at y = 0) and, from a height (`ground` < 0),
 /// the cliff left of the launch point, filled, and the ground at y = `ground`;
 /// only what lies inside the window `x` by `y`.
-pub fn ground_and_cliff<DB: DrawingBackend>(
+pub fn ground_and_cliff<DB: Dashes>(
     chart: &mut Chart<'_, DB>,
     style: &Style,
     (x, y): (&Range<f64>, &Range<f64>),
@@ -395,23 +406,22 @@ pub fn ground_and_cliff<DB: DrawingBackend>(
 }
 
 /// A dashed horizontal line at `y` across `x` (an asymptote: x_as, V_term).
-pub fn level_line<DB: DrawingBackend>(
+pub fn level_line<DB: Dashes>(
     chart: &mut Chart<'_, DB>,
     style: &Style,
     x: &Range<f64>,
     y: f64,
 ) -> DrawResult<DB> {
-    chart.draw_series(DashedLineSeries::new(
+    dashed(
+        chart,
         [(x.start, y), (x.end, y)],
-        style.px(8.0),
-        style.px(4.0),
+        Dash::new(style.px(8.0), style.px(4.0)),
         style.line(style.foreground(), 1.5),
-    ))?;
-    Ok(())
+    )
 }
 
 /// RK4 as a line and the analytic model as dots, the way every chart shows them.
-pub fn model_pair<DB: DrawingBackend>(
+pub fn model_pair<DB: Dashes>(
     chart: &mut Chart<'_, DB>,
     style: &Style,
     narrow: bool,
@@ -476,7 +486,7 @@ pub enum Swatch {
 /// plotters' own `configure_series_labels` sizes its box with a font lookup
 /// that, on wasm32, appends a styled `<span>` to the document per label (a
 /// forced layout, and blocked by a strict CSP); this one asks the backend.
-pub fn legend<DB: DrawingBackend>(
+pub fn legend<DB: Dashes>(
     root: &DrawingArea<DB, Shift>,
     style: &Style,
     entries: &[(String, Swatch)],
@@ -509,25 +519,21 @@ pub fn legend<DB: DrawingBackend>(
         let (label, swatch) = &entries[i];
         let cy = (4.0 * s) as i32 + row * row_h + row_h / 2;
         let (sx0, sx1) = (x0, x0 + swatch_w);
-        let dash = |color: RGBColor, width: f64, on: i32, off: i32| -> DrawResult<DB> {
-            let mut x = sx0;
-            while x < sx1 {
-                let end = (x + on).min(sx1);
-                band.draw(&PathElement::new(
-                    vec![(x, cy), (end, cy)],
-                    style.line(color, width),
-                ))?;
-                x = end + off;
-            }
-            Ok(())
+        // The dashes a series of this pen shows, in the swatch's own lengths.
+        let dash = |color: RGBColor, width: f64, on: f64, off: f64| {
+            band.draw(&DashedPath::new(
+                [(sx0, cy), (sx1, cy)],
+                Dash::new(on as u32, off as u32),
+                style.line(color, width),
+            ))
         };
         match *swatch {
             Swatch::Line(c, w) => band.draw(&PathElement::new(
                 vec![(sx0, cy), (sx1, cy)],
                 style.line(c, w),
             ))?,
-            Swatch::Dashed(c, w) => dash(c, w, (6.0 * s) as i32, (4.0 * s) as i32)?,
-            Swatch::Dotted(c, w) => dash(c, w, (2.0 * s).max(1.0) as i32, (3.0 * s) as i32)?,
+            Swatch::Dashed(c, w) => dash(c, w, 6.0 * s, 4.0 * s)?,
+            Swatch::Dotted(c, w) => dash(c, w, (2.0 * s).max(1.0), 3.0 * s)?,
             Swatch::Dots(c) => {
                 for k in 0..3 {
                     let x = sx0 + (3.0 * s) as i32 + k * (8.0 * s) as i32;

@@ -3,12 +3,13 @@
 //! and the apex and the impact marked: the picture of "approaching terminal
 //! velocity".
 
+use super::Dashes;
 use super::{axes, legend, level_line, model_pair, padded, DrawResult, Input, Swatch};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// Draws the speed chart.
-pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, input: &Input) -> DrawResult<DB> {
+pub fn draw<DB: Dashes>(root: &DrawingArea<DB, Shift>, input: &Input) -> DrawResult<DB> {
     let Input {
         scene, style, text, ..
     } = *input;

@@ -2,12 +2,13 @@
 //! current theta0 marked (the paper's Figures 5-7).
 
 use super::{axes, legend, padded, DrawResult, Input, Swatch, GREEN, PURPLE};
+use super::{dashed, Dash, Dashes};
 use crate::physics::sweep::Sweep;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// Draws the sweep chart.
-pub fn draw<DB: DrawingBackend>(
+pub fn draw<DB: Dashes>(
     root: &DrawingArea<DB, Shift>,
     sweep: &Sweep,
     input: &Input,
@@ -82,18 +83,18 @@ pub fn draw<DB: DrawingBackend>(
         sweep.exact.iter().copied(),
         style.line(fg, 2.5),
     ))?;
-    chart.draw_series(DashedLineSeries::new(
+    dashed(
+        &mut chart,
         sweep.formula12.iter().copied(),
-        style.px(7.0),
-        style.px(4.0),
+        Dash::new(style.px(7.0), style.px(4.0)),
         style.line(GREEN, 2.0),
-    ))?;
-    chart.draw_series(DashedLineSeries::new(
+    )?;
+    dashed(
+        &mut chart,
         sweep.formula13.iter().copied(),
-        style.px(2.0),
-        style.px(4.0),
+        Dash::new(style.px(2.0), style.px(4.0)),
         style.line(PURPLE, 2.5),
-    ))?;
+    )?;
     let dot = style.px(if narrow { 2.0 } else { 2.5 });
     chart.draw_series(
         sweep

@@ -3,6 +3,7 @@
 //! the impact; optionally the vacuum parabola and the Figure 2 angles.
 
 use super::Input;
+use super::{dashed, Dash, Dashes};
 use crate::physics::numeric::Sample;
 use std::ops::Range;
 
@@ -92,13 +93,14 @@ impl View {
     }
 }
 
+use super::scene::{window_pieces, WINDOW_POINTS};
 use super::text::Text as Words;
 use super::{axes, clip_below, clip_to_box, ground_and_cliff, legend, Chart, Style, Swatch, GREEN};
 
 /// The y(x) axes on `area` (below its legend) over the window `x` by `y`, with
 /// the launch level, and from a height the cliff and the ground at y = `ground`:
 /// shared by the trajectory chart and its no-air version (`vacuum.rs`).
-pub fn xy_axes<'a, DB: DrawingBackend + 'a>(
+pub fn xy_axes<'a, DB: Dashes + 'a>(
     area: &'a DrawingArea<DB, Shift>,
     (style, text): (&Style, &Words),
     narrow: bool,
@@ -121,7 +123,7 @@ use plotters::prelude::*;
 
 /// Draws the trajectory chart, with the probe marker if given, and returns
 /// where the plotting area is.
-pub fn draw<DB: DrawingBackend>(
+pub fn draw<DB: Dashes>(
     root: &DrawingArea<DB, Shift>,
     input: &Input,
 ) -> Result<Frame, DrawingAreaErrorKind<DB::ErrorType>> {
@@ -141,7 +143,7 @@ pub fn draw<DB: DrawingBackend>(
     for line in scene
         .compare
         .iter()
-        .map(|c| &c.numeric)
+        .map(|c| &c.steps)
         .chain(kept.iter().map(|k| &k.numeric))
     {
         let top = line.iter().fold(0.0f64, |m, p| m.max(p.1));
@@ -257,6 +259,11 @@ pub fn draw<DB: DrawingBackend>(
             vec![clip_below(points, floor)]
         }
     };
+    // A curve's pieces inside the window (scene::in_window: the vertices spent
+    // on what is seen), each clipped as above.
+    let windowed = |pieces: Vec<Vec<(f64, f64)>>| -> Vec<Vec<(f64, f64)>> {
+        pieces.iter().flat_map(|p| visible(p)).collect()
+    };
     let shown = |p: &(f64, f64)| p.1 >= floor && (!zoomed || (xr.contains(&p.0) && p.1 <= yr.end));
     // Kept flights, faded, each numbered at its last visible point.
     for (i, k) in kept.iter().enumerate() {
@@ -265,7 +272,7 @@ pub fn draw<DB: DrawingBackend>(
             filled: false,
             stroke_width: style.px(2.0),
         };
-        let pieces = visible(&k.numeric);
+        let pieces = windowed(window_pieces(&k.numeric, &xr, &yr, WINDOW_POINTS));
         for line in &pieces {
             chart.draw_series(LineSeries::new(line.iter().copied(), pen))?;
         }
@@ -278,16 +285,17 @@ pub fn draw<DB: DrawingBackend>(
         }
     }
     for c in &scene.compare {
-        for line in visible(&c.numeric) {
+        let seen = c.within(&xr, &yr);
+        for line in windowed(seen.numeric) {
             chart.draw_series(LineSeries::new(line, style.line(muted, 1.5)))?;
         }
         chart.draw_series(
-            c.analytic
+            seen.analytic
                 .iter()
                 .filter(|p| shown(p))
                 .map(|&p| Circle::new(p, dot, ana.mix(0.8).filled())),
         )?;
-        let top = c.numeric.iter().max_by(|a, b| a.1.total_cmp(&b.1));
+        let top = c.steps.iter().max_by(|a, b| a.1.total_cmp(&b.1));
         if let Some(&(x, y)) = top.filter(|p| shown(p)) {
             chart.draw_series(std::iter::once(Text::new(
                 text.fill(
@@ -300,28 +308,27 @@ pub fn draw<DB: DrawingBackend>(
         }
     }
     for line in visible(&scene.two_term) {
-        chart.draw_series(DashedLineSeries::new(
+        dashed(
+            &mut chart,
             line,
-            style.px(7.0),
-            style.px(4.0),
+            Dash::new(style.px(7.0), style.px(4.0)),
             style.line(GREEN, 2.0),
-        ))?;
+        )?;
     }
     for line in visible(&scene.vacuum) {
-        chart.draw_series(DashedLineSeries::new(
+        dashed(
+            &mut chart,
             line,
-            style.px(6.0),
-            style.px(4.0),
+            Dash::new(style.px(6.0), style.px(4.0)),
             style.line(muted, 1.5),
-        ))?;
+        )?;
     }
-    for line in visible(&scene.main.numeric) {
+    let main = scene.main.within(&xr, &yr);
+    for line in windowed(main.numeric) {
         chart.draw_series(LineSeries::new(line, style.line(num, 2.5)))?;
     }
     chart.draw_series(
-        scene
-            .main
-            .analytic
+        main.analytic
             .iter()
             .filter(|p| shown(p))
             .map(|&p| Circle::new(p, dot, ana.filled())),
@@ -329,12 +336,12 @@ pub fn draw<DB: DrawingBackend>(
 
     // The asymptote by (11), labelled with its value.
     if xr.contains(&x11) {
-        chart.draw_series(DashedLineSeries::new(
+        dashed(
+            &mut chart,
             [(x11, yr.start), (x11, yr.end)],
-            style.px(8.0),
-            style.px(4.0),
+            Dash::new(style.px(8.0), style.px(4.0)),
             style.line(style.foreground(), 1.5),
-        ))?;
+        )?;
     }
     // Labelled beside the line when that clears the apex marker; the legend
     // names it with its value either way.

@@ -4,6 +4,7 @@
 
 use super::text::Text;
 use super::trajectory::{xy_axes, Frame};
+use super::Dashes;
 use super::{legend, Style, Swatch};
 use crate::physics::vacuum::Vacuum;
 use plotters::coord::Shift;
@@ -12,7 +13,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// Draws the vacuum parabola from the launch to the ground (y = -h0), and
 /// returns where the plotting area is.
-pub fn draw<DB: DrawingBackend>(
+pub fn draw<DB: Dashes>(
     root: &DrawingArea<DB, Shift>,
     v: &Vacuum,
     style: &Style,
@@ -74,7 +75,7 @@ pub fn draw<DB: DrawingBackend>(
 }
 
 /// A drag chart with no air: a centred title and why it is empty, wrapped to the width.
-pub fn notice<DB: DrawingBackend>(
+pub fn notice<DB: Dashes>(
     root: &DrawingArea<DB, Shift>,
     style: &Style,
     text: &Text,

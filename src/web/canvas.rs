@@ -1,31 +1,33 @@
-//! The plotters canvas backend, with text measured by the canvas itself.
+//! The page's canvas backend: [`chart::batch::Batched`] on the browser's
+//! `CanvasRenderingContext2D`.
 //!
-//! plotters measures text on wasm32 by appending a `<span style=...>` to the
-//! document and reading its offsetWidth (plotters 0.3.7, `style/font/web.rs`).
-//! That forces a synchronous layout for every label on every frame, and a page
-//! with a strict Content-Security-Policy (`style-src 'self'`) blocks the style
-//! attribute, logs an error per label and gets the sizes wrong. This wrapper
-//! answers `estimate_text_size` with `CanvasRenderingContext2d.measureText`
-//! in the same font string plotters-canvas draws with, and delegates all else.
+//! Shapes of one paint go into one path, painted once; a property is set
+//! only when it changes; dashed lines use `setLineDash`, one path per series
+//! (see `chart::batch` and `chart::dash`). Text is measured with
+//! `measureText` in the font it is drawn in: plotters' own measurement on
+//! wasm32 appends a `<span style=...>` to the document and reads its
+//! offsetWidth (plotters 0.3.7, `style/font/web.rs`), which forces a layout
+//! per label and is blocked by a strict Content-Security-Policy
+//! (`style-src 'self'`).
+//!
+//! [`chart::batch::Batched`]: crate::chart::batch::Batched
 
-use plotters::prelude::DrawingBackend;
-use plotters_backend::{
-    BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingErrorKind,
-};
-use plotters_canvas::CanvasBackend;
-use wasm_bindgen::JsCast;
+use crate::chart::batch::{Batched, CanvasError, Context2d};
+use js_sys::{Array, JSON};
+use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
-type Error = <CanvasBackend as DrawingBackend>::ErrorType;
+/// The backend every chart of the page draws on.
+pub type MeasuredCanvas = Batched<WebContext>;
 
-/// [`CanvasBackend`] plus a context for measuring text.
-pub struct MeasuredCanvas {
-    inner: CanvasBackend,
+/// A canvas and its 2D context.
+pub struct WebContext {
+    canvas: HtmlCanvasElement,
     context: CanvasRenderingContext2d,
 }
 
-impl MeasuredCanvas {
-    /// Wraps a canvas; `None` if it has no 2D context.
+impl Batched<WebContext> {
+    /// The backend for a canvas; `None` if it has no 2D context.
     pub fn new(canvas: &HtmlCanvasElement) -> Option<Self> {
         let context = canvas
             .get_context("2d")
@@ -33,98 +35,90 @@ impl MeasuredCanvas {
             .flatten()?
             .dyn_into::<CanvasRenderingContext2d>()
             .ok()?;
-        Some(MeasuredCanvas {
-            inner: CanvasBackend::with_canvas_object(canvas.clone())?,
+        Some(Batched::on(WebContext {
+            canvas: canvas.clone(),
             context,
-        })
+        }))
     }
 }
 
-impl DrawingBackend for MeasuredCanvas {
-    type ErrorType = Error;
+/// A JS exception as a [`CanvasError`].
+fn error(e: JsValue) -> CanvasError {
+    CanvasError(
+        JSON::stringify(&e)
+            .map(String::from)
+            .unwrap_or_else(|_| "unknown".into()),
+    )
+}
 
-    fn get_size(&self) -> (u32, u32) {
-        self.inner.get_size()
+impl Context2d for WebContext {
+    fn size(&self) -> (u32, u32) {
+        (self.canvas.width(), self.canvas.height())
     }
-    fn ensure_prepared(&mut self) -> Result<(), DrawingErrorKind<Error>> {
-        self.inner.ensure_prepared()
+    fn begin_path(&self) {
+        self.context.begin_path();
     }
-    fn present(&mut self) -> Result<(), DrawingErrorKind<Error>> {
-        self.inner.present()
+    fn move_to(&self, x: f64, y: f64) {
+        self.context.move_to(x, y);
     }
-    fn draw_pixel(
-        &mut self,
-        p: BackendCoord,
-        c: BackendColor,
-    ) -> Result<(), DrawingErrorKind<Error>> {
-        self.inner.draw_pixel(p, c)
+    fn line_to(&self, x: f64, y: f64) {
+        self.context.line_to(x, y);
     }
-    fn draw_line<S: BackendStyle>(
-        &mut self,
-        from: BackendCoord,
-        to: BackendCoord,
-        style: &S,
-    ) -> Result<(), DrawingErrorKind<Error>> {
-        self.inner.draw_line(from, to, style)
+    fn close_path(&self) {
+        self.context.close_path();
     }
-    fn draw_rect<S: BackendStyle>(
-        &mut self,
-        a: BackendCoord,
-        b: BackendCoord,
-        style: &S,
-        fill: bool,
-    ) -> Result<(), DrawingErrorKind<Error>> {
-        self.inner.draw_rect(a, b, style, fill)
+    fn rect(&self, x: f64, y: f64, w: f64, h: f64) {
+        self.context.rect(x, y, w, h);
     }
-    fn draw_path<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
-        &mut self,
-        path: I,
-        style: &S,
-    ) -> Result<(), DrawingErrorKind<Error>> {
-        self.inner.draw_path(path, style)
+    fn arc(&self, x: f64, y: f64, r: f64) -> Result<(), CanvasError> {
+        self.context
+            .arc(x, y, r, 0.0, std::f64::consts::TAU)
+            .map_err(error)
     }
-    fn fill_polygon<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
-        &mut self,
-        vert: I,
-        style: &S,
-    ) -> Result<(), DrawingErrorKind<Error>> {
-        self.inner.fill_polygon(vert, style)
+    fn stroke(&self) {
+        self.context.stroke();
     }
-    fn draw_circle<S: BackendStyle>(
-        &mut self,
-        centre: BackendCoord,
-        radius: u32,
-        style: &S,
-        fill: bool,
-    ) -> Result<(), DrawingErrorKind<Error>> {
-        self.inner.draw_circle(centre, radius, style, fill)
+    fn fill(&self) {
+        self.context.fill();
     }
-    fn draw_text<S: BackendTextStyle>(
-        &mut self,
-        text: &str,
-        style: &S,
-        pos: BackendCoord,
-    ) -> Result<(), DrawingErrorKind<Error>> {
-        self.inner.draw_text(text, style, pos)
+    fn set_stroke_style(&self, css: &str) {
+        self.context.set_stroke_style_str(css);
     }
-    fn estimate_text_size<S: BackendTextStyle>(
-        &self,
-        text: &str,
-        style: &S,
-    ) -> Result<(u32, u32), DrawingErrorKind<Error>> {
-        // The font string plotters-canvas draws with (canvas.rs, draw_text).
-        self.context.set_font(&format!(
-            "{} {}px {}",
-            style.style().as_str(),
-            style.size(),
-            style.family().as_str()
-        ));
-        let width = self
-            .context
-            .measure_text(text)
-            .map(|m| m.width())
-            .unwrap_or(0.6 * style.size() * text.chars().count() as f64);
-        // The height of a line box, as the span measurement would report it.
-        Ok((width.ceil() as u32, (style.size() * 1.2).ceil() as u32))
+    fn set_fill_style(&self, css: &str) {
+        self.context.set_fill_style_str(css);
+    }
+    fn set_line_width(&self, width: f64) {
+        self.context.set_line_width(width);
+    }
+    fn set_line_dash(&self, segments: &[f64]) -> Result<(), CanvasError> {
+        let list: Array = segments.iter().map(|&s| JsValue::from_f64(s)).collect();
+        self.context.set_line_dash(&list).map_err(error)
+    }
+    fn set_font(&self, font: &str) {
+        self.context.set_font(font);
+    }
+    fn set_text_align(&self, align: &str) {
+        self.context.set_text_align(align);
+    }
+    fn set_text_baseline(&self, baseline: &str) {
+        self.context.set_text_baseline(baseline);
+    }
+    fn fill_text(&self, text: &str, x: f64, y: f64) -> Result<(), CanvasError> {
+        self.context.fill_text(text, x, y).map_err(error)
+    }
+    fn save(&self) {
+        self.context.save();
+    }
+    fn restore(&self) {
+        self.context.restore();
+    }
+    fn translate(&self, x: f64, y: f64) -> Result<(), CanvasError> {
+        self.context.translate(x, y).map_err(error)
+    }
+    fn rotate(&self, radians: f64) -> Result<(), CanvasError> {
+        self.context.rotate(radians).map_err(error)
+    }
+    fn measure_text(&self, text: &str) -> Option<f64> {
+        self.context.measure_text(text).ok().map(|m| m.width())
     }
 }

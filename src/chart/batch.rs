@@ -1,0 +1,849 @@
+//! A plotters backend for a canvas 2D context that paints in few, large calls.
+//!
+//! plotters hands a backend one shape at a time: every grid line, tick, dot
+//! and dash. Painting each with its own `beginPath`/`stroke` and setting its
+//! style again costs a software canvas a rasterisation and the wasm boundary
+//! several crossings per shape. [`Batched`] instead adds consecutive shapes of
+//! one paint ([`Pen`]: stroke colour, width and dash pattern, or fill colour)
+//! to one path and paints it once, when the paint changes, before text, and
+//! at `present()` (or when dropped). Drawing order is kept: only neighbours
+//! in the call order share a path. It sets a context property only when its
+//! value changes, and draws dashed paths with the context's own dash
+//! pattern (`setLineDash`, [`Dashes`]), one path per series.
+//!
+//! The context is a [`Context2d`]: `web::canvas` implements it for the
+//! browser's `CanvasRenderingContext2D`; the tests below record the calls.
+//!
+//! Shapes of one paint that overlap are painted once where they overlap (one
+//! path, nonzero winding), not once per shape: the same for opaque colours,
+//! and for translucent ones no darker spots where they cross.
+
+use super::dash::{Dash, Dashes};
+use plotters::prelude::DrawingBackend;
+use plotters_backend::text_anchor::{HPos, VPos};
+use plotters_backend::{
+    BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingErrorKind, FontTransform,
+};
+use std::cell::RefCell;
+
+/// A failed canvas call, with the context's message.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct CanvasError(pub String);
+
+impl std::fmt::Display for CanvasError {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(f, "Canvas Error: {}", self.0)
+    }
+}
+
+impl std::error::Error for CanvasError {}
+
+/// The calls of `CanvasRenderingContext2D` that [`Batched`] makes, by their
+/// web names. Methods take `&self`, as the browser's context does.
+#[allow(missing_docs)]
+pub trait Context2d {
+    /// The size of the canvas's backing store, px.
+    fn size(&self) -> (u32, u32);
+    fn begin_path(&self);
+    fn move_to(&self, x: f64, y: f64);
+    fn line_to(&self, x: f64, y: f64);
+    fn close_path(&self);
+    fn rect(&self, x: f64, y: f64, w: f64, h: f64);
+    /// An arc of the full circle.
+    fn arc(&self, x: f64, y: f64, r: f64) -> Result<(), CanvasError>;
+    fn stroke(&self);
+    fn fill(&self);
+    /// `strokeStyle` as a CSS colour.
+    fn set_stroke_style(&self, css: &str);
+    /// `fillStyle` as a CSS colour.
+    fn set_fill_style(&self, css: &str);
+    fn set_line_width(&self, width: f64);
+    /// `setLineDash`: alternating dash and gap lengths; empty for solid.
+    fn set_line_dash(&self, segments: &[f64]) -> Result<(), CanvasError>;
+    fn set_font(&self, font: &str);
+    fn set_text_align(&self, align: &str);
+    fn set_text_baseline(&self, baseline: &str);
+    fn fill_text(&self, text: &str, x: f64, y: f64) -> Result<(), CanvasError>;
+    fn save(&self);
+    fn restore(&self);
+    fn translate(&self, x: f64, y: f64) -> Result<(), CanvasError>;
+    fn rotate(&self, radians: f64) -> Result<(), CanvasError>;
+    /// The width of `text` in the font last set, px, if the context can tell.
+    fn measure_text(&self, text: &str) -> Option<f64>;
+}
+
+/// A colour as the context receives it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Rgba {
+    rgb: (u8, u8, u8),
+    alpha: f64,
+}
+
+impl Rgba {
+    fn of(c: BackendColor) -> Self {
+        Rgba {
+            rgb: c.rgb,
+            alpha: c.alpha,
+        }
+    }
+    /// The CSS plotters-canvas wrote for it.
+    fn css(self) -> String {
+        let (r, g, b) = self.rgb;
+        format!("rgba({r},{g},{b},{})", self.alpha)
+    }
+}
+
+/// How the open path will be painted.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Pen {
+    /// Stroked: colour, line width (px), dash pattern (`None`: solid).
+    Stroke(Rgba, u32, Option<Dash>),
+    /// Filled.
+    Fill(Rgba),
+}
+
+/// The context's properties as this backend last set them (`None`: not yet
+/// set by it, so unknown: a context keeps its state between drawings).
+#[derive(Debug, Default)]
+struct State {
+    stroke: Option<Rgba>,
+    fill: Option<Rgba>,
+    width: Option<u32>,
+    dash: Option<Option<Dash>>,
+    align: Option<&'static str>,
+    baseline: Option<&'static str>,
+    /// The font (also set by `estimate_text_size`, which takes `&self`).
+    font: RefCell<Option<String>>,
+}
+
+/// A plotters [`DrawingBackend`] on a [`Context2d`] that batches shapes of
+/// one paint into one path (see the module's documentation).
+pub struct Batched<C: Context2d> {
+    context: C,
+    /// The paint of the path being built, if one is open.
+    pen: Option<Pen>,
+    state: State,
+}
+
+impl<C: Context2d> Batched<C> {
+    /// A backend drawing on `context`.
+    pub fn on(context: C) -> Self {
+        Batched {
+            context,
+            pen: None,
+            state: State::default(),
+        }
+    }
+
+    /// The context drawn on.
+    pub fn context(&self) -> &C {
+        &self.context
+    }
+
+    /// Paints the open path, if any.
+    fn flush(&mut self) {
+        match self.pen.take() {
+            Some(Pen::Stroke(..)) => self.context.stroke(),
+            Some(Pen::Fill(_)) => self.context.fill(),
+            None => {}
+        }
+    }
+
+    /// Makes `pen` the open path's paint: the same path if it already is,
+    /// else the old path painted and a new one begun with the paint set.
+    fn begin(&mut self, pen: Pen) -> Result<(), DrawingErrorKind<CanvasError>> {
+        if self.pen == Some(pen) {
+            return Ok(());
+        }
+        self.flush();
+        match pen {
+            Pen::Stroke(color, width, dash) => {
+                self.set_stroke(color);
+                if self.state.width != Some(width) {
+                    self.context.set_line_width(f64::from(width));
+                    self.state.width = Some(width);
+                }
+                if self.state.dash != Some(dash) {
+                    let segments = match dash {
+                        Some(d) => vec![f64::from(d.on), f64::from(d.off)],
+                        None => Vec::new(),
+                    };
+                    self.context
+                        .set_line_dash(&segments)
+                        .map_err(DrawingErrorKind::DrawingError)?;
+                    self.state.dash = Some(dash);
+                }
+            }
+            Pen::Fill(color) => self.set_fill(color),
+        }
+        self.context.begin_path();
+        self.pen = Some(pen);
+        Ok(())
+    }
+
+    fn set_stroke(&mut self, color: Rgba) {
+        if self.state.stroke != Some(color) {
+            self.context.set_stroke_style(&color.css());
+            self.state.stroke = Some(color);
+        }
+    }
+
+    fn set_fill(&mut self, color: Rgba) {
+        if self.state.fill != Some(color) {
+            self.context.set_fill_style(&color.css());
+            self.state.fill = Some(color);
+        }
+    }
+
+    fn set_font(&self, font: String) {
+        let mut last = self.state.font.borrow_mut();
+        if last.as_deref() != Some(font.as_str()) {
+            self.context.set_font(&font);
+            *last = Some(font);
+        }
+    }
+
+    /// A stroke of `style`, solid or dashed.
+    fn stroke_pen(style: &impl BackendStyle, dash: Option<Dash>) -> Pen {
+        Pen::Stroke(Rgba::of(style.color()), style.stroke_width(), dash)
+    }
+
+    /// [`Batched::begin`] unless `pen` is fully transparent; whether to draw.
+    fn open(&mut self, pen: Pen) -> Result<bool, DrawingErrorKind<CanvasError>> {
+        let alpha = match pen {
+            Pen::Stroke(c, ..) | Pen::Fill(c) => c.alpha,
+        };
+        if alpha == 0.0 {
+            return Ok(false);
+        }
+        self.begin(pen)?;
+        Ok(true)
+    }
+
+    /// A shape's paint: filled, or its outline stroked.
+    fn shape_pen(style: &impl BackendStyle, fill: bool) -> Pen {
+        if fill {
+            Pen::Fill(Rgba::of(style.color()))
+        } else {
+            Self::stroke_pen(style, None)
+        }
+    }
+
+    /// The polyline through `path` added to the open path.
+    fn polyline(&self, path: impl IntoIterator<Item = BackendCoord>) {
+        let mut path = path.into_iter();
+        if let Some((x, y)) = path.next() {
+            self.context.move_to(f64::from(x), f64::from(y));
+            for (x, y) in path {
+                self.context.line_to(f64::from(x), f64::from(y));
+            }
+        }
+    }
+}
+
+impl<C: Context2d> Drop for Batched<C> {
+    /// What is still open is painted (a chart that returned early or failed).
+    fn drop(&mut self) {
+        self.flush();
+    }
+}
+
+/// The CSS font plotters-canvas draws and measures with.
+fn font_of(style: &impl BackendTextStyle) -> String {
+    format!(
+        "{} {}px {}",
+        style.style().as_str(),
+        style.size(),
+        style.family().as_str()
+    )
+}
+
+/// A horizontal or vertical line moved by half a pixel, so a 1 px line
+/// covers one row of pixels instead of two blurred ones (as plotters-canvas).
+fn crisp(from: BackendCoord, to: BackendCoord) -> ((f64, f64), (f64, f64)) {
+    let (mut a, mut b) = (
+        (f64::from(from.0), f64::from(from.1)),
+        (f64::from(to.0), f64::from(to.1)),
+    );
+    if a.0 == b.0 {
+        a.0 -= 0.5;
+        b.0 -= 0.5;
+    }
+    if a.1 == b.1 {
+        a.1 -= 0.5;
+        b.1 -= 0.5;
+    }
+    (a, b)
+}
+
+type Result2<C> = Result<(), DrawingErrorKind<<Batched<C> as DrawingBackend>::ErrorType>>;
+
+impl<C: Context2d> DrawingBackend for Batched<C> {
+    type ErrorType = CanvasError;
+
+    fn get_size(&self) -> (u32, u32) {
+        self.context.size()
+    }
+
+    fn ensure_prepared(&mut self) -> Result2<C> {
+        Ok(())
+    }
+
+    fn present(&mut self) -> Result2<C> {
+        self.flush();
+        Ok(())
+    }
+
+    fn draw_pixel(&mut self, (x, y): BackendCoord, color: BackendColor) -> Result2<C> {
+        if color.alpha == 0.0 {
+            return Ok(());
+        }
+        self.begin(Pen::Fill(Rgba::of(color)))?;
+        self.context.rect(f64::from(x), f64::from(y), 1.0, 1.0);
+        Ok(())
+    }
+
+    fn draw_line<S: BackendStyle>(
+        &mut self,
+        from: BackendCoord,
+        to: BackendCoord,
+        style: &S,
+    ) -> Result2<C> {
+        if !self.open(Self::stroke_pen(style, None))? {
+            return Ok(());
+        }
+        let (a, b) = crisp(from, to);
+        self.context.move_to(a.0, a.1);
+        self.context.line_to(b.0, b.1);
+        Ok(())
+    }
+
+    fn draw_rect<S: BackendStyle>(
+        &mut self,
+        (x0, y0): BackendCoord,
+        (x1, y1): BackendCoord,
+        style: &S,
+        fill: bool,
+    ) -> Result2<C> {
+        if !self.open(Self::shape_pen(style, fill))? {
+            return Ok(());
+        }
+        self.context.rect(
+            f64::from(x0),
+            f64::from(y0),
+            f64::from(x1 - x0),
+            f64::from(y1 - y0),
+        );
+        Ok(())
+    }
+
+    fn draw_path<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        path: I,
+        style: &S,
+    ) -> Result2<C> {
+        if !self.open(Self::stroke_pen(style, None))? {
+            return Ok(());
+        }
+        self.polyline(path);
+        Ok(())
+    }
+
+    fn fill_polygon<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        vert: I,
+        style: &S,
+    ) -> Result2<C> {
+        if !self.open(Pen::Fill(Rgba::of(style.color())))? {
+            return Ok(());
+        }
+        self.polyline(vert);
+        self.context.close_path();
+        Ok(())
+    }
+
+    fn draw_circle<S: BackendStyle>(
+        &mut self,
+        (x, y): BackendCoord,
+        radius: u32,
+        style: &S,
+        fill: bool,
+    ) -> Result2<C> {
+        if !self.open(Self::shape_pen(style, fill))? {
+            return Ok(());
+        }
+        let (x, y, r) = (f64::from(x), f64::from(y), f64::from(radius));
+        // A subpath of its own: no line from the previous shape to the circle.
+        self.context.move_to(x + r, y);
+        self.context
+            .arc(x, y, r)
+            .map_err(DrawingErrorKind::DrawingError)
+    }
+
+    fn draw_text<S: BackendTextStyle>(
+        &mut self,
+        text: &str,
+        style: &S,
+        (x, y): BackendCoord,
+    ) -> Result2<C> {
+        let color = style.color();
+        if color.alpha == 0.0 {
+            return Ok(());
+        }
+        self.flush();
+        self.set_fill(Rgba::of(color));
+        self.set_font(font_of(style));
+        let align = match style.anchor().h_pos {
+            HPos::Left => "start",
+            HPos::Right => "end",
+            HPos::Center => "center",
+        };
+        if self.state.align != Some(align) {
+            self.context.set_text_align(align);
+            self.state.align = Some(align);
+        }
+        let baseline = match style.anchor().v_pos {
+            VPos::Top => "top",
+            VPos::Center => "middle",
+            VPos::Bottom => "bottom",
+        };
+        if self.state.baseline != Some(baseline) {
+            self.context.set_text_baseline(baseline);
+            self.state.baseline = Some(baseline);
+        }
+        let quarter_turns = match style.transform() {
+            FontTransform::None => 0.0,
+            FontTransform::Rotate90 => 1.0,
+            FontTransform::Rotate180 => 2.0,
+            FontTransform::Rotate270 => 3.0,
+        };
+        let (x, y) = (f64::from(x), f64::from(y));
+        let err = DrawingErrorKind::DrawingError;
+        if quarter_turns == 0.0 {
+            return self.context.fill_text(text, x, y).map_err(err);
+        }
+        // The properties above were set before save(), so restore() keeps them.
+        self.context.save();
+        let drawn = self
+            .context
+            .translate(x, y)
+            .and_then(|()| {
+                self.context
+                    .rotate(quarter_turns * std::f64::consts::FRAC_PI_2)
+            })
+            .and_then(|()| self.context.fill_text(text, 0.0, 0.0));
+        self.context.restore();
+        drawn.map_err(err)
+    }
+
+    fn estimate_text_size<S: BackendTextStyle>(
+        &self,
+        text: &str,
+        style: &S,
+    ) -> Result<(u32, u32), DrawingErrorKind<CanvasError>> {
+        self.set_font(font_of(style));
+        let width = self
+            .context
+            .measure_text(text)
+            .unwrap_or(0.6 * style.size() * text.chars().count() as f64);
+        // The height of a line box, as plotters' span measurement reported it.
+        Ok((width.ceil() as u32, (style.size() * 1.2).ceil() as u32))
+    }
+}
+
+impl<C: Context2d> Dashes for Batched<C> {
+    /// One path per series: the context's dash pattern, not a path per dash.
+    fn draw_dashed_path(
+        &mut self,
+        path: &[BackendCoord],
+        dash: Dash,
+        style: &plotters::style::ShapeStyle,
+    ) -> Result<(), DrawingErrorKind<CanvasError>> {
+        if BackendStyle::color(style).alpha == 0.0 || dash.on == 0 || path.len() < 2 {
+            return Ok(());
+        }
+        self.begin(Self::stroke_pen(style, Some(dash)))?;
+        self.polyline(path.iter().copied());
+        Ok(())
+    }
+}
+
+/// A [`Context2d`] that records its calls, for tests.
+#[cfg(test)]
+pub mod record {
+    use super::{CanvasError, Context2d};
+    use std::cell::RefCell;
+    use std::rc::Rc;
+
+    /// The calls made, one string each (`"lineTo 3 4"`, `"strokeStyle= …"`).
+    #[derive(Debug, Clone, Default)]
+    pub struct Recorder {
+        /// Shared, so the calls can be read after the backend is dropped.
+        pub calls: Rc<RefCell<Vec<String>>>,
+        /// The canvas size.
+        pub size: (u32, u32),
+    }
+
+    impl Recorder {
+        /// A recorder for a canvas of `size`.
+        pub fn new(size: (u32, u32)) -> Self {
+            Recorder {
+                calls: Rc::default(),
+                size,
+            }
+        }
+        /// The calls so far.
+        pub fn calls(&self) -> Vec<String> {
+            self.calls.borrow().clone()
+        }
+        /// How many calls start with `prefix`.
+        pub fn count(&self, prefix: &str) -> usize {
+            self.calls
+                .borrow()
+                .iter()
+                .filter(|c| c.starts_with(prefix))
+                .count()
+        }
+        fn log(&self, call: String) {
+            self.calls.borrow_mut().push(call);
+        }
+    }
+
+    impl Context2d for Recorder {
+        fn size(&self) -> (u32, u32) {
+            self.size
+        }
+        fn begin_path(&self) {
+            self.log("beginPath".into());
+        }
+        fn move_to(&self, x: f64, y: f64) {
+            self.log(format!("moveTo {x} {y}"));
+        }
+        fn line_to(&self, x: f64, y: f64) {
+            self.log(format!("lineTo {x} {y}"));
+        }
+        fn close_path(&self) {
+            self.log("closePath".into());
+        }
+        fn rect(&self, x: f64, y: f64, w: f64, h: f64) {
+            self.log(format!("rect {x} {y} {w} {h}"));
+        }
+        fn arc(&self, x: f64, y: f64, r: f64) -> Result<(), CanvasError> {
+            self.log(format!("arc {x} {y} {r}"));
+            Ok(())
+        }
+        fn stroke(&self) {
+            self.log("stroke".into());
+        }
+        fn fill(&self) {
+            self.log("fill".into());
+        }
+        fn set_stroke_style(&self, css: &str) {
+            self.log(format!("strokeStyle= {css}"));
+        }
+        fn set_fill_style(&self, css: &str) {
+            self.log(format!("fillStyle= {css}"));
+        }
+        fn set_line_width(&self, width: f64) {
+            self.log(format!("lineWidth= {width}"));
+        }
+        fn set_line_dash(&self, segments: &[f64]) -> Result<(), CanvasError> {
+            self.log(format!("setLineDash {segments:?}"));
+            Ok(())
+        }
+        fn set_font(&self, font: &str) {
+            self.log(format!("font= {font}"));
+        }
+        fn set_text_align(&self, align: &str) {
+            self.log(format!("textAlign= {align}"));
+        }
+        fn set_text_baseline(&self, baseline: &str) {
+            self.log(format!("textBaseline= {baseline}"));
+        }
+        fn fill_text(&self, text: &str, x: f64, y: f64) -> Result<(), CanvasError> {
+            self.log(format!("fillText {text} {x} {y}"));
+            Ok(())
+        }
+        fn save(&self) {
+            self.log("save".into());
+        }
+        fn restore(&self) {
+            self.log("restore".into());
+        }
+        fn translate(&self, x: f64, y: f64) -> Result<(), CanvasError> {
+            self.log(format!("translate {x} {y}"));
+            Ok(())
+        }
+        fn rotate(&self, radians: f64) -> Result<(), CanvasError> {
+            self.log(format!("rotate {radians}"));
+            Ok(())
+        }
+        fn measure_text(&self, text: &str) -> Option<f64> {
+            Some(7.0 * text.chars().count() as f64)
+        }
+    }
+}
+
+// Native only: the charts' words come from the English catalog on disk.
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::record::Recorder;
+    use super::*;
+    use crate::chart::dash::DashedPath;
+    use crate::chart::scene::{Overlays, Scene};
+    use crate::chart::text::Text as Words;
+    use crate::chart::{ChartKind, Input, Style};
+    use crate::physics::sweep::Sweep;
+    use crate::physics::{Launch, Models};
+    use plotters::prelude::*;
+
+    fn area(log: &Recorder) -> DrawingArea<Batched<Recorder>, plotters::coord::Shift> {
+        Batched::on(log.clone()).into_drawing_area()
+    }
+
+    #[test]
+    fn a_dashed_path_is_one_stroke_with_one_dash_pattern() {
+        let log = Recorder::new((200, 100));
+        let root = area(&log);
+        let pen = ShapeStyle::from(&RED).stroke_width(2);
+        root.draw(&DashedPath::new(
+            [(0, 10), (50, 10), (100, 60)],
+            Dash::new(8, 4),
+            pen,
+        ))
+        .unwrap();
+        root.present().unwrap();
+        assert_eq!(
+            log.calls(),
+            [
+                "strokeStyle= rgba(255,0,0,1)",
+                "lineWidth= 2",
+                "setLineDash [8.0, 4.0]",
+                "beginPath",
+                "moveTo 0 10",
+                "lineTo 50 10",
+                "lineTo 100 60",
+                "stroke",
+            ]
+        );
+    }
+
+    /// A backend with the default [`Dashes`]: what the SVG figures get.
+    struct Paths(Vec<Vec<BackendCoord>>);
+
+    impl DrawingBackend for Paths {
+        type ErrorType = CanvasError;
+        fn get_size(&self) -> (u32, u32) {
+            (200, 100)
+        }
+        fn ensure_prepared(&mut self) -> Result2<Recorder> {
+            Ok(())
+        }
+        fn present(&mut self) -> Result2<Recorder> {
+            Ok(())
+        }
+        fn draw_pixel(&mut self, _: BackendCoord, _: BackendColor) -> Result2<Recorder> {
+            Ok(())
+        }
+        fn draw_path<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+            &mut self,
+            path: I,
+            _: &S,
+        ) -> Result2<Recorder> {
+            self.0.push(path.into_iter().collect());
+            Ok(())
+        }
+    }
+
+    impl Dashes for Paths {}
+
+    #[test]
+    fn without_native_dashes_each_dash_is_its_own_path() {
+        let mut svg_like = Paths(Vec::new());
+        svg_like
+            .draw_dashed_path(&[(0, 5), (30, 5)], Dash::new(8, 4), &BLACK.into())
+            .unwrap();
+        // 0-8, 12-20, 24-30: what plotters' DashedLineSeries draws.
+        assert_eq!(
+            svg_like.0,
+            [
+                vec![(0, 5), (8, 5)],
+                vec![(12, 5), (20, 5)],
+                vec![(24, 5), (30, 5)]
+            ]
+        );
+    }
+
+    #[test]
+    fn consecutive_shapes_of_one_paint_share_a_path_and_order_is_kept() {
+        let log = Recorder::new((100, 100));
+        {
+            let mut b = Batched::on(log.clone());
+            let red = ShapeStyle::from(&RED).stroke_width(1);
+            b.draw_line((0, 0), (10, 10), &red).unwrap();
+            b.draw_path([(1, 1), (2, 3), (4, 1)], &red).unwrap();
+            b.draw_circle((50, 50), 3, &BLUE.filled(), true).unwrap();
+            b.draw_rect((5, 5), (9, 8), &BLUE.filled(), true).unwrap();
+            b.draw_text(
+                "hi",
+                &TextStyle::from(("sans-serif", 12.0).into_font()),
+                (7, 7),
+            )
+            .unwrap();
+            b.draw_line((0, 20), (30, 20), &red).unwrap();
+            // Dropped without present(): what is open is painted all the same.
+        }
+        assert_eq!(
+            log.calls(),
+            [
+                "strokeStyle= rgba(255,0,0,1)",
+                "lineWidth= 1",
+                "setLineDash []",
+                "beginPath",
+                "moveTo 0 0",
+                "lineTo 10 10",
+                "moveTo 1 1",
+                "lineTo 2 3",
+                "lineTo 4 1",
+                "stroke",
+                "fillStyle= rgba(0,0,255,1)",
+                "beginPath",
+                "moveTo 53 50",
+                "arc 50 50 3",
+                "rect 5 5 4 3",
+                "fill",
+                "fillStyle= rgba(0,0,0,1)",
+                "font= normal 12px sans-serif",
+                "textAlign= start",
+                "textBaseline= top",
+                "fillText hi 7 7",
+                // The stroke's properties are still set: only a new path.
+                "beginPath",
+                "moveTo 0 19.5",
+                "lineTo 30 19.5",
+                "stroke",
+            ]
+        );
+    }
+
+    fn input_of<'a>(
+        scene: &'a Scene,
+        sweep: &'a Sweep,
+        style: &'a Style,
+        text: &'a Words,
+    ) -> Input<'a> {
+        Input {
+            scene,
+            sweep: Some(sweep),
+            optimum: None,
+            kept: &[],
+            probe: None,
+            view: None,
+            style,
+            text,
+        }
+    }
+
+    /// The strokes made while a dash pattern was set, and all strokes and fills.
+    fn paints(calls: &[String]) -> (usize, usize) {
+        let (mut dashed, mut all, mut dash) = (0, 0, false);
+        for c in calls {
+            if let Some(pattern) = c.strip_prefix("setLineDash ") {
+                dash = pattern != "[]";
+            } else if c == "stroke" || c == "fill" {
+                all += 1;
+                dashed += usize::from(dash && c == "stroke");
+            }
+        }
+        (dashed, all)
+    }
+
+    #[test]
+    fn the_sweep_chart_strokes_each_dashed_series_once() {
+        let launch = Launch::figure_4();
+        let scene = Scene::new(&Models::new(&launch), Overlays::default());
+        let sweep = Sweep::widget(&launch);
+        let (style, text) = (
+            Style {
+                scale: 2.0,
+                dark: false,
+            },
+            Words::english(),
+        );
+        let log = Recorder::new((1800, 900));
+        ChartKind::Sweep
+            .draw(&area(&log), &input_of(&scene, &sweep, &style, &text))
+            .unwrap();
+        let calls = log.calls();
+        // (12) dashed and (13) dotted, and their two legend swatches: four
+        // dashed strokes, each with its pattern set once.
+        let (dashed, all) = paints(&calls);
+        assert_eq!(dashed, 4, "{calls:#?}");
+        let patterns: Vec<_> = calls
+            .iter()
+            .filter(|c| c.starts_with("setLineDash [") && *c != "setLineDash []")
+            .collect();
+        assert_eq!(
+            patterns,
+            [
+                "setLineDash [12.0, 8.0]",
+                "setLineDash [4.0, 6.0]",
+                "setLineDash [14.0, 8.0]",
+                "setLineDash [4.0, 8.0]",
+            ]
+        );
+        // The whole chart is a few dozen paints: every 2nd of the 91 analytic
+        // dots, the legend's three and the theta0 marker, but far fewer fills.
+        assert!(all < 40, "{all} paints");
+        assert_eq!(log.count("arc"), 46 + 3 + 1);
+    }
+
+    #[test]
+    fn the_trajectory_chart_sets_each_style_once_per_series() {
+        let launch = Launch::figure_4();
+        let overlays = Overlays {
+            vacuum: true,
+            ..Overlays::default()
+        };
+        let scene = Scene::new(&Models::new(&launch), overlays);
+        let sweep = Sweep::widget(&launch);
+        let (style, text) = (Style::default(), Words::english());
+        let log = Recorder::new((900, 500));
+        ChartKind::Trajectory
+            .draw(&area(&log), &input_of(&scene, &sweep, &style, &text))
+            .unwrap();
+        let calls = log.calls();
+        // Between two paints the style changes, or text comes between them:
+        // never two paints of one style in a row.
+        let mut last: Option<(String, String)> = None;
+        let mut style_now = (String::new(), String::new());
+        for c in &calls {
+            if c.starts_with("strokeStyle=")
+                || c.starts_with("lineWidth=")
+                || c.starts_with("setLineDash")
+            {
+                style_now.0.push_str(c);
+            } else if c.starts_with("fillStyle=") {
+                style_now.1 = c.clone();
+            } else if c.starts_with("fillText") {
+                last = None;
+            } else if c == "stroke" || c == "fill" {
+                let now = (
+                    c.clone(),
+                    if c == "stroke" {
+                        style_now.0.clone()
+                    } else {
+                        style_now.1.clone()
+                    },
+                );
+                assert_ne!(last.as_ref(), Some(&now), "two {c}s of one style in a row");
+                last = Some(now);
+                style_now.0.clear();
+            }
+        }
+        // The vacuum parabola and the asymptote are one dashed stroke each
+        // (plus the two legend swatches).
+        assert_eq!(paints(&calls).0, 4, "{calls:#?}");
+        assert!(log.count("stroke") + log.count("fill") < 60);
+    }
+}
