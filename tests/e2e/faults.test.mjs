@@ -23,7 +23,7 @@ const env = useEnv();
 const DIST = fileURLToPath(new URL("../../dist/", import.meta.url));
 
 /**
- * An init script: `window.__pwTrap = n` makes the next n fillRect() calls on the `chart`
+ * An init script: `window.__pwTrap = n` makes the next n fill() calls on the `chart`
  * canvas (any chart's for "*") trap (WebAssembly.RuntimeError: unreachable, from a real wasm `unreachable`);
  * Infinity traps every time. `window.__pwTraps` counts the traps raised.
  */
@@ -38,14 +38,16 @@ function trapInDraw(chart) {
   const trap = new WebAssembly.Instance(new WebAssembly.Module(bytes)).exports.trap;
   window.__pwTrap = 0;
   window.__pwTraps = 0;
-  const fillRect = CanvasRenderingContext2D.prototype.fillRect;
-  CanvasRenderingContext2D.prototype.fillRect = function (...args) {
+  // fill(): the charts' backend (chart::batch) paints filled shapes, the background first,
+  // as one path per paint, from inside the draw.
+  const fill = CanvasRenderingContext2D.prototype.fill;
+  CanvasRenderingContext2D.prototype.fill = function (...args) {
     if (window.__pwTrap > 0 && this.canvas.dataset.chart && (chart === "*" || this.canvas.dataset.chart === chart)) {
       window.__pwTrap -= 1;
       window.__pwTraps += 1;
       trap();
     }
-    return fillRect.apply(this, args);
+    return fill.apply(this, args);
   };
 }
 
