@@ -1,7 +1,7 @@
 //! Readings of one launch for the page: the probed point and the rows of
 //! the data table. Pure data from the solved models (no drawing).
 
-use crate::physics::Models;
+use crate::physics::{clamp, Models};
 use serde::Serialize;
 
 /// A probed point: the RK4 state at a slope angle, and the analytic (10) x, y, t there.
@@ -41,7 +41,7 @@ pub struct ProbeAnalytic {
 pub fn probe(models: &Models, theta_deg: f64) -> Option<Probe> {
     let s = &models.numeric.samples;
     let (first, last) = (s.first()?, s.last()?);
-    let th = theta_deg.to_radians().clamp(last.theta, first.theta);
+    let th = clamp(theta_deg.to_radians(), last.theta, first.theta);
     let i = s.partition_point(|p| p.theta > th).clamp(1, s.len() - 1);
     let (a, b) = (&s[i - 1], &s[i]);
     let w = if a.theta == b.theta {
@@ -131,7 +131,7 @@ pub fn rows(models: &Models, n: usize) -> Vec<Row> {
 pub fn at_time(models: &Models, t: f64) -> Option<(f64, f64, f64, f64)> {
     let s = &models.numeric.samples;
     let end = models.numeric.impact.t;
-    let t = t.clamp(0.0, if end.is_finite() { end } else { 0.0 });
+    let t = clamp(t, 0.0, if end.is_finite() { end } else { 0.0 });
     let i = s
         .partition_point(|p| p.t < t)
         .clamp(1, s.len().checked_sub(1)?);

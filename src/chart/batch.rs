@@ -19,6 +19,7 @@
 //! and for translucent ones no darker spots where they cross.
 
 use super::dash::{Dash, Dashes};
+use crate::digits::shortest;
 use plotters::prelude::DrawingBackend;
 use plotters_backend::text_anchor::{HPos, VPos};
 use plotters_backend::{
@@ -89,7 +90,8 @@ impl Rgba {
     /// The CSS plotters-canvas wrote for it.
     fn css(self) -> String {
         let (r, g, b) = self.rgb;
-        format!("rgba({r},{g},{b},{})", self.alpha)
+        // f64s through crate::digits: on wasm32, the browser's printing, not core's.
+        format!("rgba({r},{g},{b},{})", shortest(self.alpha))
     }
 }
 
@@ -253,7 +255,7 @@ fn font_of(style: &impl BackendTextStyle) -> String {
     format!(
         "{} {}px {}",
         style.style().as_str(),
-        style.size(),
+        shortest(style.size()),
         style.family().as_str()
     )
 }

@@ -15,7 +15,7 @@
 use super::scene::spaced;
 use super::text::Text;
 use super::{clip_to_box, legend, Style, Swatch, GREEN, VERMILLION};
-use super::{dashed, Dash, Dashes};
+use super::{dashed, Axis, Dash, Dashes};
 use crate::physics::analytic::{alphas, Analytic};
 use crate::physics::drag::f;
 use crate::physics::numeric::{Numeric, Sample, STEP_FRACTION};
@@ -844,7 +844,7 @@ fn panel<DB: Dashes>(
         .margin(style.px(10.0))
         .x_label_area_size(style.px(40.0))
         .y_label_area_size(style.px(if custom { 84.0 } else { 56.0 }))
-        .build_cartesian_2d(p.x.clone(), p.y.clone())?;
+        .build_cartesian_2d(Axis::from(p.x.clone()), Axis::from(p.y.clone()))?;
     let fmt = |v: &f64| text.decimal(super::short(*v)).replacen('-', "−", 1);
     chart
         .configure_mesh()

@@ -10,6 +10,7 @@
 
 pub mod angle;
 pub mod approximation;
+pub mod axis;
 pub mod batch;
 pub mod dash;
 // The paper's figures for `cargo xtask figures` (native only: the page never draws them).
@@ -24,10 +25,12 @@ pub mod vacuum;
 
 pub use dash::{dashed, Dash, DashedPath, Dashes};
 
+pub use axis::Axis;
+
+use crate::digits::{fixed, sci};
 use crate::physics::optimum::Optimum;
 use crate::physics::sweep::Sweep;
 use crate::probe::Probe;
-use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::ops::Range;
@@ -351,7 +354,7 @@ pub fn axes<'a, DB: Dashes + 'a>(
         .margin(style.px(10.0))
         .x_label_area_size(style.px(if narrow { 34.0 } else { 40.0 }))
         .y_label_area_size(style.px(if narrow { 44.0 } else { 56.0 }))
-        .build_cartesian_2d(xr, yr)?;
+        .build_cartesian_2d(Axis::from(xr), Axis::from(yr))?;
     let fmt = |v: &f64| text.decimal(short(*v));
     chart
         .configure_mesh()
@@ -372,7 +375,7 @@ pub fn axes<'a, DB: Dashes + 'a>(
 }
 
 /// A chart with f64 axes.
-pub type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+pub type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<Axis, Axis>>;
 
 /// The launch level (a thin line at y = 0) and, from a height (`ground` < 0),
 /// the cliff left of the launch point, filled, and the ground at y = `ground`;
@@ -445,15 +448,15 @@ pub fn short(v: f64) -> String {
     }
     let a = v.abs();
     let s = if !(1e-3..1e5).contains(&a) {
-        format!("{v:.1e}")
+        sci(v, 1)
     } else if a >= 100.0 {
-        format!("{v:.0}")
+        fixed(v, 0)
     } else if a >= 10.0 {
-        format!("{v:.1}")
+        fixed(v, 1)
     } else if a >= 1.0 {
-        format!("{v:.2}")
+        fixed(v, 2)
     } else {
-        format!("{v:.3}")
+        fixed(v, 3)
     };
     if s.contains('.') && !s.contains('e') {
         s.trim_end_matches('0').trim_end_matches('.').to_string()

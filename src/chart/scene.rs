@@ -7,7 +7,7 @@ use crate::physics::analytic::Analytic;
 use crate::physics::drag::f;
 use crate::physics::numeric::{Numeric, Sample};
 use crate::physics::roots::bisect;
-use crate::physics::{vacuum, Launch, Models, Point, Trajectory};
+use crate::physics::{clamp, vacuum, Launch, Models, Point, Trajectory};
 use std::f64::consts::FRAC_PI_2;
 use std::ops::Range;
 
@@ -160,7 +160,7 @@ pub fn dot_angles(
         let end = arc + length[i];
         while k <= n && total * k as f64 / n as f64 <= end {
             let f = if length[i] > 0.0 {
-                ((total * k as f64 / n as f64 - arc) / length[i]).clamp(0.0, 1.0)
+                clamp((total * k as f64 / n as f64 - arc) / length[i], 0.0, 1.0)
             } else {
                 0.0
             };

@@ -4,6 +4,7 @@
 
 use super::Input;
 use super::{dashed, Dash, Dashes};
+use crate::physics::clamp;
 use crate::physics::numeric::Sample;
 use std::ops::Range;
 
@@ -67,7 +68,7 @@ impl View {
         let (cx, cy) = frame.to_data(px, py);
         let span = |r: &Range<f64>| r.end - r.start;
         let limit = |now: f64, home: f64| {
-            (now / factor).clamp(home * Self::MIN_SCALE, home * Self::MAX_SCALE) / now
+            clamp(now / factor, home * Self::MIN_SCALE, home * Self::MAX_SCALE) / now
         };
         // One scale for both axes, so a zoom keeps the picture's proportions.
         let s = limit(span(&frame.x), span(&home.x)).max(limit(span(&frame.y), span(&home.y)));

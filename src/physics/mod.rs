@@ -206,6 +206,20 @@ pub trait Trajectory {
     }
 }
 
+/// `x` limited to `[lo, hi]`, as `f64::clamp`, but without its panic for
+/// `lo > hi` or NaN bounds (the panic's message prints the bounds, which
+/// links core's float printing into the wasm: see `crate::digits`). A NaN `x`
+/// gives `lo`.
+///
+/// ```
+/// use projectile_widget::physics::clamp;
+/// assert_eq!(clamp(5.0, 0.0, 1.0), 1.0);
+/// assert_eq!(clamp(f64::NAN, 0.0, 1.0), 0.0);
+/// ```
+pub fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
+    x.max(lo).min(hi)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

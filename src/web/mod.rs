@@ -33,7 +33,7 @@ use crate::physics::optimum::Optimum;
 use crate::physics::params::unit_words;
 use crate::physics::sweep::Sweep;
 use crate::physics::vacuum::Vacuum;
-use crate::physics::{Launch, Models, Reason};
+use crate::physics::{clamp, Launch, Models, Reason};
 use crate::probe::{at_time, probe, rows};
 use crate::schema::{BallParam, Param, Values, FLAGS};
 use crate::solution::{BallReport, Fault, Solution, VacuumSolution, MAX_AT};
@@ -539,7 +539,7 @@ impl Widget {
     /// Device pixels per CSS pixel (fonts and lines scale with it).
     pub fn set_pixel_ratio(&mut self, dpr: f64) {
         if dpr.is_finite() && dpr > 0.0 {
-            self.style.scale = dpr.clamp(0.5, 4.0);
+            self.style.scale = clamp(dpr, 0.5, 4.0);
         }
     }
 
@@ -844,7 +844,7 @@ impl Widget {
         let (v0, end, (x, y, vx, vy)) = match (&self.vacuum, &self.models) {
             (Some(v), _) => {
                 let end = v.impact().t;
-                (v.values()[Param::V0], end, v.at_time(t.clamp(0.0, end)))
+                (v.values()[Param::V0], end, v.at_time(clamp(t, 0.0, end)))
             }
             (None, Some(m)) => match at_time(m, t) {
                 Some(state) => (m.launch.v0(), m.numeric.impact.t, state),
@@ -871,7 +871,7 @@ impl Widget {
             hy: [f64; 2],
         }
         to_js(&At {
-            t: t.clamp(0.0, end),
+            t: clamp(t, 0.0, end),
             x,
             y,
             vx,
