@@ -89,6 +89,31 @@ pub fn bench(options: &Options) -> Result<()> {
         println!("Lighthouse (default mobile profile) on {base_url}");
         node("tests/lighthouse/lighthouse.mjs")?;
     }
+    print_page_size()
+}
+
+/// Issue 13's size budget: what the default English page loads, gzip -9.
+const PAGE_BUDGET: u64 = 105 * 1024;
+
+/// The size the page loads against [`PAGE_BUDGET`], as the last line of the bench.
+fn print_page_size() -> Result<()> {
+    let Some(page) = dist::page_size(&dist::dist_dir())? else {
+        return Ok(());
+    };
+    let Some(gz) = page.gzipped else {
+        println!("page size: {} bytes (gzip unavailable)", page.bytes);
+        return Ok(());
+    };
+    let verdict = if gz <= PAGE_BUDGET {
+        format!("met, {} B to spare", PAGE_BUDGET - gz)
+    } else {
+        format!("missed by {} B", gz - PAGE_BUDGET)
+    };
+    println!(
+        "\n| what the default English page loads (index.html, {}) | {} B | {gz} B gzip -9 | budget <= {PAGE_BUDGET} B: {verdict} |",
+        page.files.join(", "),
+        page.bytes
+    );
     Ok(())
 }
 

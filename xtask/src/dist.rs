@@ -203,24 +203,46 @@ fn print_sizes(dist: &Path) -> Result<()> {
         raw_total,
         fmt_opt(gz_total)
     );
-    let html = dist.join("index.html");
-    if let Ok(source) = fs::read_to_string(&html) {
-        let (mut raw, mut gz) = (fs::metadata(&html)?.len(), gzip_size(&html));
-        let loads = page_loads(&source);
-        for rel in &loads {
-            let path = dist.join(rel);
-            raw += fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
-            gz = gz.zip(gzip_size(&path)).map(|(a, b)| a + b);
-        }
+    if let Some(page) = page_size(dist)? {
         println!(
             "{:<40} {:>10} {:>10}   (index.html, {})\n",
             "default English page",
-            raw,
-            fmt_opt(gz),
-            loads.join(", ")
+            page.bytes,
+            fmt_opt(page.gzipped),
+            page.files.join(", ")
         );
     }
     Ok(())
+}
+
+/// What the default English page loads: `index.html` and [`page_loads`].
+pub struct PageSize {
+    /// The files besides index.html, as its head names them.
+    pub files: Vec<String>,
+    /// Their bytes, index.html included.
+    pub bytes: u64,
+    /// Gzipped (`gzip -9`, file by file), if gzip ran.
+    pub gzipped: Option<u64>,
+}
+
+/// The size of what `dist/index.html` loads (`None` without an index.html).
+pub fn page_size(dist: &Path) -> Result<Option<PageSize>> {
+    let html = dist.join("index.html");
+    let Ok(source) = fs::read_to_string(&html) else {
+        return Ok(None);
+    };
+    let (mut bytes, mut gzipped) = (fs::metadata(&html)?.len(), gzip_size(&html));
+    let files = page_loads(&source);
+    for rel in &files {
+        let path = dist.join(rel);
+        bytes += fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
+        gzipped = gzipped.zip(gzip_size(&path)).map(|(a, b)| a + b);
+    }
+    Ok(Some(PageSize {
+        files,
+        bytes,
+        gzipped,
+    }))
 }
 
 /// The files `index.html` loads: its stylesheets, preloads and script, in order,
