@@ -114,8 +114,9 @@ struct State {
     dash: Option<Option<Dash>>,
     align: Option<&'static str>,
     baseline: Option<&'static str>,
-    /// The font (also set by `estimate_text_size`, which takes `&self`).
-    font: RefCell<Option<String>>,
+    /// The font's size (px), style and family (also set by
+    /// `estimate_text_size`, which takes `&self`).
+    font: RefCell<Option<(f64, String, String)>>,
 }
 
 /// A plotters [`DrawingBackend`] on a [`Context2d`] that batches shapes of
@@ -197,11 +198,17 @@ impl<C: Context2d> Batched<C> {
         }
     }
 
-    fn set_font(&self, font: String) {
+    /// The CSS font plotters-canvas draws and measures with, set only when
+    /// it changes: compared by its parts, so that the common case (every label
+    /// in one font) neither allocates nor prints the size.
+    fn set_font(&self, style: &impl BackendTextStyle) {
+        let (size, kind, family) = (style.size(), style.style(), style.family());
+        let (kind, family) = (kind.as_str(), family.as_str());
         let mut last = self.state.font.borrow_mut();
-        if last.as_deref() != Some(font.as_str()) {
-            self.context.set_font(&font);
-            *last = Some(font);
+        if !matches!(&*last, Some((s, k, f)) if *s == size && k == kind && f == family) {
+            self.context
+                .set_font(&format!("{kind} {}px {family}", shortest(size)));
+            *last = Some((size, kind.to_owned(), family.to_owned()));
         }
     }
 
@@ -248,16 +255,6 @@ impl<C: Context2d> Drop for Batched<C> {
     fn drop(&mut self) {
         self.flush();
     }
-}
-
-/// The CSS font plotters-canvas draws and measures with.
-fn font_of(style: &impl BackendTextStyle) -> String {
-    format!(
-        "{} {}px {}",
-        style.style().as_str(),
-        shortest(style.size()),
-        style.family().as_str()
-    )
 }
 
 /// A horizontal or vertical line moved by half a pixel, so a 1 px line
@@ -394,7 +391,7 @@ impl<C: Context2d> DrawingBackend for Batched<C> {
         }
         self.flush();
         self.set_fill(Rgba::of(color));
-        self.set_font(font_of(style));
+        self.set_font(style);
         let align = match style.anchor().h_pos {
             HPos::Left => "start",
             HPos::Right => "end",
@@ -443,7 +440,7 @@ impl<C: Context2d> DrawingBackend for Batched<C> {
         text: &str,
         style: &S,
     ) -> Result<(u32, u32), DrawingErrorKind<CanvasError>> {
-        self.set_font(font_of(style));
+        self.set_font(style);
         let width = self
             .context
             .measure_text(text)
