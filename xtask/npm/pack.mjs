@@ -24,13 +24,15 @@ if (!dist) {
   process.exit(2);
 }
 const jsDir = resolve(dist, "js");
+/** `to` relative to the folder `from`, with forward slashes (a URL path). */
+const rel = (from, to) => relative(from, resolve(to)).split("\\").join("/");
 
 /** The glue, and another language's catalog, stay files of their own, loaded from DIST/js/. */
 const keepApart = {
   name: "keep-apart",
   setup(build) {
     build.onResolve({ filter: /(^|\/)pkg\/[^/]+\.js$/ }, (args) => {
-      let path = relative(jsDir, resolve(args.resolveDir, args.path)).split("\\").join("/");
+      let path = rel(jsDir, resolve(args.resolveDir, args.path));
       if (!path.startsWith(".")) path = `./${path}`;
       return { path, external: true };
     });
@@ -63,9 +65,9 @@ const result = await build({
   metafile: true,
   logLevel: "warning",
 });
-const outputs = Object.entries(result.metafile.outputs).map(([file, o]) => ({ file: relative(resolve(dist), resolve(file)).split("\\").join("/"), ...o }));
+const outputs = Object.entries(result.metafile.outputs).map(([file, o]) => ({ file: rel(resolve(dist), file), ...o }));
 const page = outputs.find((o) => o.file === "js/page.js");
-const chunks = page.imports.filter((i) => !i.external && i.kind === "import-statement").map((i) => relative(resolve(dist), resolve(i.path)).split("\\").join("/"));
+const chunks = page.imports.filter((i) => !i.external && i.kind === "import-statement").map((i) => rel(resolve(dist), i.path));
 for (const o of outputs) {
   const apart = [...new Set(o.imports.filter((i) => i.external).map((i) => i.path))];
   console.log(`packed ${o.file}: ${Object.keys(o.inputs).length} modules${apart.length ? `; apart: ${apart.join(", ")}` : ""}`);
