@@ -6,28 +6,23 @@
 // and the two modules it imports: its markup (lab-markup.js) and its drawings
 // (lab-charts.js). Here: the ways in, the fit, its readouts and its errors.
 // Nothing from a file becomes HTML: every text is set with textContent.
+import { adoptStyle, featureWords } from "./feature.js";
 import { fit, parseTable, sampleTable } from "./lab.js";
 import { drawPoints, drawResiduals } from "./lab-charts.js";
 import { FREE, el, optionsMarkup, resultsMarkup, sig, typedTable } from "./lab-markup.js";
 
 // One import each (not a template): esbuild then shares no glob helper with the page.
 const CATALOGS = {
+  en: () => import("../i18n-lab/en.js"),
   de: () => import("../i18n-lab/de.js"),
   es: () => import("../i18n-lab/es.js"),
   fr: () => import("../i18n-lab/fr.js"),
   ru: () => import("../i18n-lab/ru.js"),
 };
 
-async function labWords(code) {
-  const { default: en } = await import("../i18n-lab/en.js");
-  const own = Object.hasOwn(CATALOGS, code) ? (await CATALOGS[code]()).default : en;
-  return (key, args = {}) => String(Object.hasOwn(own, key) ? own[key] : Object.hasOwn(en, key) ? en[key] : key)
-    .replace(/\{(\w+)\}/g, (m, k) => (Object.hasOwn(args, k) ? String(args[k]) : m));
-}
-
 const panels = new WeakMap();
 
-// The lab's few styles, as a constructed stylesheet (no request; the page's CSP allows it).
+// The lab's few styles (feature.js adoptStyle).
 const CSS = `.pw .lab{border:1px solid currentColor;border-radius:6px;padding:.75rem;margin:0 0 1rem}
 .pw .lab.dragging{outline:3px dashed currentColor;outline-offset:2px}
 .pw .lab textarea{display:block;width:100%;box-sizing:border-box;font:inherit;font-family:monospace;margin:.25rem 0}
@@ -38,14 +33,6 @@ const CSS = `.pw .lab{border:1px solid currentColor;border-radius:6px;padding:.7
 .pw .lab-results canvas{display:block;width:100%}
 .pw .lab-residuals{margin:1rem 0}
 .pw .lab-table td{font-variant-numeric:tabular-nums}`;
-let styled = false;
-function ensureLabStyle() {
-  if (styled || typeof CSSStyleSheet !== "function" || !("adoptedStyleSheets" in document)) return;
-  const sheet = new CSSStyleSheet();
-  sheet.replaceSync(CSS);
-  document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
-  styled = true;
-}
 
 /**
  * Opens (or toggles) the lab panel of widget instance `inst`; `validate` is params.js's
@@ -54,8 +41,8 @@ function ensureLabStyle() {
 export async function openLab(inst, button, validate) {
   let panel = panels.get(inst);
   if (!panel) {
-    ensureLabStyle();
-    panel = new LabPanel(inst, button, await labWords(inst.text.code), validate);
+    adoptStyle(CSS);
+    panel = new LabPanel(inst, button, await featureWords(CATALOGS, inst.text.code), validate);
     panels.set(inst, panel);
   }
   panel.toggle();
