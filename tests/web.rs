@@ -177,6 +177,11 @@ fn english() -> JsValue {
     js_sys::JSON::parse(body).expect("the catalog's object is JSON")
 }
 
+/// A `Widget` method's text answer (the CSV, its name).
+fn text(v: Result<JsValue, JsValue>) -> String {
+    v.expect("an answer").as_string().expect("a string")
+}
+
 fn widget(canvases: JsValue) -> Widget {
     Widget::new(canvases, english()).expect("a widget")
 }
@@ -310,10 +315,10 @@ fn every_chart_draws_and_changes_with_a_parameter() {
         assert_eq!(&pixels(c), k, "{name} changed after an invalid update");
     }
     // The flight alone by default, ending at the impact; the fall below on request.
-    let csv = w.csv(None);
+    let csv = text(w.csv(false));
     assert!(csv.lines().count() > 100 && csv.trim_end().ends_with(",impact"));
-    assert!(w.csv(Some(true)).lines().count() > csv.lines().count());
-    assert_eq!(w.csv_name(), "trajectory-v0-80-theta0-30.csv");
+    assert!(text(w.csv(true)).lines().count() > csv.lines().count());
+    assert_eq!(text(w.csv_name()), "trajectory-v0-80-theta0-30.csv");
 }
 
 #[wasm_bindgen_test]
@@ -330,7 +335,11 @@ fn probe_reports_and_marks_a_point() {
     );
     assert!(num(&p, "analytic.y") > 100.0);
     assert_ne!(pixels(&c), plain, "probe marker not drawn");
-    let th = w.probe_at(300.0, 200.0).expect("a nearest point");
+    let th = w
+        .probe_at(300.0, 200.0)
+        .expect("probe_at")
+        .as_f64()
+        .expect("a nearest point");
     assert!((-90.0..=45.0).contains(&th));
     assert!(w.probe(None).expect("clear").is_undefined());
     assert_eq!(pixels(&c), plain);
@@ -365,7 +374,7 @@ fn a_failed_draw_rolls_back_to_the_last_drawing() {
     w.set(launch(120.0, 45.0)).expect("draws");
     let probe_before = num(&w.probe(Some(0.0)).expect("probe"), "y");
     let before: Vec<Vec<u8>> = canvases.iter().map(pixels).collect();
-    let (csv, name) = (w.csv(None), w.csv_name());
+    let (csv, name) = (text(w.csv(false)), text(w.csv_name()));
 
     w.fail_next_draw();
     let e = w.set(launch(80.0, 30.0)).expect_err("the injected failure");
@@ -373,7 +382,7 @@ fn a_failed_draw_rolls_back_to_the_last_drawing() {
     for ((n, c), b) in charts().iter().zip(&canvases).zip(&before) {
         assert!(&pixels(c) == b, "{n} does not show the last good drawing");
     }
-    assert_eq!((w.csv(None), w.csv_name()), (csv, name));
+    assert_eq!((text(w.csv(false)), text(w.csv_name())), (csv, name));
     assert_eq!(num(&w.probe(Some(0.0)).expect("probe"), "y"), probe_before);
     // And the next good set() draws normally.
     w.set(launch(80.0, 30.0)).expect("draws");

@@ -8,7 +8,6 @@
 mod canvas;
 
 use crate::chart::ChartKind;
-use crate::physics::ball::isa;
 use crate::physics::Reason;
 use crate::solution::{Fault, MAX_AT};
 use crate::widget::input::{self, Fields, Value};
@@ -28,26 +27,31 @@ pub fn start() {
 }
 
 fn put(target: &JsValue, key: &str, value: &JsValue) {
-    // Setting a property on a fresh Error cannot fail.
-    let _ = Reflect::set(target, &JsValue::from_str(key), value);
+    let _ = Reflect::set(target, &JsValue::from_str(key), value); // a fresh Error's property
 }
 
-/// The one conversion of a Rust error into a JS `Error` carrying its data.
+/// The one conversion of a Rust error into a JS `Error` carrying its data, set by hand:
+/// through serde (a `Serialize` for `Fault` and `Object.assign`) the wasm is 227 B gzipped
+/// larger (`cargo xtask dist`, 2026-12-24).
 pub fn js_error(f: &Fault) -> JsValue {
     let e: JsValue = js_sys::Error::new(&f.message).into();
     put(&e, "param", &JsValue::from_str(&f.param));
     put(&e, "reason", &JsValue::from_str(f.reason.name()));
-    if let Some(v) = f.value {
-        put(&e, "value", &v.into());
+    let i = f.allowed;
+    let numbers = [
+        ("value", f.value),
+        ("min", i.map(|i| i.min)),
+        ("max", i.map(|i| i.max)),
+        ("k", f.ball_k), // a ball's k that the launch refused (Fault::ball_k)
+    ];
+    for (key, x) in numbers {
+        if let Some(x) = x {
+            put(&e, key, &x.into());
+        }
     }
-    if let Some(i) = f.allowed {
-        put(&e, "min", &i.min.into());
-        put(&e, "max", &i.max.into());
+    if let Some(i) = i {
         put(&e, "minOpen", &i.min_open.into());
         put(&e, "maxOpen", &i.max_open.into());
-    }
-    if let Some(k) = f.ball_k {
-        put(&e, "k", &k.into()); // a ball's k that the launch refused (Fault::ball_k)
     }
     e
 }
@@ -111,17 +115,6 @@ pub fn solve(params: JsValue) -> Result<JsValue, JsValue> {
     to_js(&js(input::solve(&JsFields(&params)))?)
 }
 
-/// Air density by the standard atmosphere at altitude `z` (m, 0 to 32000),
-/// with its viscosity and speed of sound: `{density, viscosity, soundSpeed}`,
-/// `undefined` outside.
-///
-/// # Errors
-/// Never in practice (serialisation of plain numbers).
-#[wasm_bindgen(js_name = standardAtmosphere)]
-pub fn standard_atmosphere(z: f64) -> Result<JsValue, JsValue> {
-    isa(z).map_or(Ok(JsValue::UNDEFINED), |air| to_js(&air))
-}
-
 /// The page's canvases, by chart.
 struct Page<'a>(&'a [(ChartKind, HtmlCanvasElement)]);
 
@@ -163,34 +156,35 @@ impl Widget {
     }
 }
 
-/// `Widget` methods that are the [`Core`] method of their name (see its doc):
-/// `draw` ones draw on the page's canvases, `read` ones only read (`json`: to a JS object).
+/// `Widget` methods that are the [`Core`] method of their name (see its doc), with its
+/// answer as a JS value: `draw` ones draw on the page's canvases, `read` ones only read,
+/// and `mut` ones change the state only, with no answer.
 macro_rules! forward {
     () => {};
-    ($(#[$doc:meta])* draw $name:ident($($a:ident: $t:ty),*) -> $r:ty; $($rest:tt)*) => {
+    ($(#[$m:meta])* draw $name:ident($($a:ident: $t:ty),*); $($rest:tt)*) => {
         #[wasm_bindgen]
         impl Widget {
-            $(#[$doc])*
-            pub fn $name(&mut self, $($a: $t),*) -> Result<$r, JsValue> {
-                self.with(|c, p| c.$name($($a,)* p))
+            $(#[$m])*
+            pub fn $name(&mut self, $($a: $t),*) -> Result<JsValue, JsValue> {
+                to_js(&self.with(|c, p| c.$name($($a,)* p))?)
             }
         }
         forward!($($rest)*);
     };
-    ($(#[$doc:meta])* read $name:ident($($a:ident: $t:ty),*) -> $r:ty; $($rest:tt)*) => {
+    ($(#[$m:meta])* mut $name:ident($($a:ident: $t:ty),*); $($rest:tt)*) => {
         #[wasm_bindgen]
         impl Widget {
-            $(#[$doc])*
-            pub fn $name(&self, $($a: $t),*) -> $r {
+            $(#[$m])*
+            pub fn $name(&mut self, $($a: $t),*) {
                 self.core.$name($($a),*)
             }
         }
         forward!($($rest)*);
     };
-    ($(#[$doc:meta])* json $name:ident($($a:ident: $t:ty),*); $($rest:tt)*) => {
+    ($(#[$m:meta])* read $name:ident($($a:ident: $t:ty),*); $($rest:tt)*) => {
         #[wasm_bindgen]
         impl Widget {
-            $(#[$doc])*
+            $(#[$m])*
             pub fn $name(&self, $($a: $t),*) -> Result<JsValue, JsValue> {
                 to_js(&self.core.$name($($a),*))
             }
@@ -214,21 +208,16 @@ impl Widget {
         let mut list = Vec::new();
         for kind in ChartKind::ALL {
             let v = Reflect::get(&canvases, &kind.name().into()).unwrap_or(JsValue::UNDEFINED);
-            if v.is_undefined() || v.is_null() {
-                continue;
+            if !(v.is_undefined() || v.is_null()) {
+                let message = format!("{} must be a <canvas> element", kind.name());
+                let bad = |_| fault(kind.name(), Reason::WrongType, &message);
+                list.push((kind, v.dyn_into::<HtmlCanvasElement>().map_err(bad)?));
             }
-            let message = format!("{} must be a <canvas> element", kind.name());
-            let canvas = v.dyn_into::<HtmlCanvasElement>();
-            list.push((
-                kind,
-                canvas.map_err(|_| fault(kind.name(), Reason::WrongType, &message))?,
-            ));
         }
+        let charts = list.iter().map(|(k, _)| *k).collect();
+        let core = Core::new(charts, input::catalog(&JsFields(&text)));
         Ok(Widget {
-            core: Core::new(
-                list.iter().map(|(k, _)| *k).collect(),
-                input::catalog(&JsFields(&text)),
-            ),
+            core,
             canvases: list,
         })
     }
@@ -240,44 +229,9 @@ impl Widget {
         to_js(&self.with(|c, p| c.set(s.launched, s.overlays, s.probe, p))?)
     }
 
-    /// Device pixels per CSS pixel (fonts and lines scale with it).
-    pub fn set_pixel_ratio(&mut self, dpr: f64) {
-        self.core.set_pixel_ratio(dpr);
-    }
-
-    /// Dark or light chart colours.
-    pub fn set_dark(&mut self, dark: bool) {
-        self.core.style.dark = dark;
-    }
-
     /// The words of the charts: the page's catalog (its `chart.*` and `number.*` keys).
     pub fn set_text(&mut self, text: JsValue) {
         self.core.text = input::catalog(&JsFields(&text));
-    }
-
-    /// Test hook: the next redraw fails after drawing its first chart.
-    #[cfg(feature = "test-hooks")]
-    pub fn fail_next_draw(&mut self) {
-        self.core.hooks.fail = true;
-    }
-
-    /// Test hook: the next redraw panics after drawing its first chart (in wasm
-    /// a trap, with `self` still borrowed: every later call fails too).
-    #[cfg(feature = "test-hooks")]
-    pub fn panic_next_draw(&mut self) {
-        self.core.hooks.panic = true;
-    }
-
-    /// Until `settle()`, `set()` leaves out the best angle and the charts that need the
-    /// x_as(theta0) sweep (the page's first drawing: js/instance.js).
-    pub fn defer(&mut self) {
-        self.core.defer();
-    }
-
-    /// What `defer()` left out: computed, and the stale charts on screen drawn; returns the
-    /// best angle (solve()'s `optimum`), or undefined with no air.
-    pub fn settle(&mut self) -> Result<JsValue, JsValue> {
-        to_js(&self.with(|c, p| c.settle(p))?)
     }
 
     /// Keeps the current flight, redraws; returns the kept launches, oldest first.
@@ -285,31 +239,31 @@ impl Widget {
         self.with(|c, p| c.keep(p))?;
         self.kept_list()
     }
-
-    /// Marks the RK4 state at slope angle `theta_deg`; `undefined` clears the probe.
-    pub fn probe(&mut self, theta_deg: Option<f64>) -> Result<JsValue, JsValue> {
-        to_js(&self.with(|c, p| c.probe(theta_deg, p))?)
-    }
-
-    /// The current trajectory as CSV; `csv(true)` adds the fall below the ground.
-    pub fn csv(&self, below: Option<bool>) -> String {
-        self.core.csv(below.unwrap_or(false))
-    }
 }
 
 forward! {
-    draw redraw() -> ();
-    draw zoom(factor: f64, px: Option<f64>, py: Option<f64>) -> bool;
-    draw pan(dpx: f64, dpy: f64) -> bool;
-    draw reset_view() -> ();
-    draw set_visible(name: &str, visible: bool) -> bool;
-    draw draw_stale() -> ();
-    draw clear_kept() -> ();
-    read zoomed() -> bool;
-    read probe_at(px: f64, py: f64) -> Option<f64>;
-    read csv_name() -> String;
-    json kept_list();
-    json flight_at(t: f64);
-    json probe_reading();
-    json points(n: usize);
+    mut set_pixel_ratio(dpr: f64);
+    mut set_dark(dark: bool);
+    mut defer();
+    #[cfg(feature = "test-hooks")]
+    mut fail_next_draw();
+    #[cfg(feature = "test-hooks")]
+    mut panic_next_draw();
+    draw settle();
+    draw probe(theta_deg: Option<f64>);
+    draw redraw();
+    draw zoom(factor: f64, px: Option<f64>, py: Option<f64>);
+    draw pan(dpx: f64, dpy: f64);
+    draw reset_view();
+    draw set_visible(name: &str, visible: bool);
+    draw draw_stale();
+    draw clear_kept();
+    read zoomed();
+    read probe_at(px: f64, py: f64);
+    read csv(below: bool);
+    read csv_name();
+    read kept_list();
+    read flight_at(t: f64);
+    read probe_reading();
+    read points(n: usize);
 }

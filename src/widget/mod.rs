@@ -246,6 +246,23 @@ impl Core {
         }
     }
 
+    /// Dark or light chart colours.
+    pub fn set_dark(&mut self, dark: bool) {
+        self.style.dark = dark;
+    }
+
+    /// Test hook: the next drawing fails at its second chart, as a lost canvas would.
+    #[cfg(any(test, feature = "test-hooks"))]
+    pub fn fail_next_draw(&mut self) {
+        self.hooks.fail = true;
+    }
+
+    /// Test hook: the next drawing panics at its second chart, as a bug would.
+    #[cfg(any(test, feature = "test-hooks"))]
+    pub fn panic_next_draw(&mut self) {
+        self.hooks.panic = true;
+    }
+
     /// Whether a chart that needs the x_as(theta0) sweep is to be drawn now
     /// (off screen, the sweep waits until it is shown: a V0 step saves it).
     fn wants_sweep(&self) -> bool {
