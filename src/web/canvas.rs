@@ -5,7 +5,7 @@
 //! [`chart::batch::Batched`]: crate::chart::batch::Batched
 
 use crate::chart::batch::{Batched, CanvasError, Context2d};
-use js_sys::{Array, JSON};
+use js_sys::Array;
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -34,13 +34,11 @@ impl WebContext {
     }
 }
 
-/// A JS exception as a [`CanvasError`].
+/// A JS exception as a [`CanvasError`]: its message (a DOMException's `JSON.stringify`
+/// is "{}"; `format!("{e:?}")` would link 282 B gzipped of formatting).
 fn error(e: JsValue) -> CanvasError {
-    CanvasError(
-        JSON::stringify(&e)
-            .map(String::from)
-            .unwrap_or_else(|_| "unknown".into()),
-    )
+    let message = e.dyn_ref::<js_sys::Error>().map(js_sys::Error::message);
+    CanvasError(message.map_or_else(|| "unknown".into(), String::from))
 }
 
 /// Context calls by the same name: ones that cannot fail, and ones that throw.
