@@ -144,7 +144,17 @@ fn the_solve_schema_in_solution_rs_is_what_solve_returns() {
     }
 }
 
-/// Every catalog (`www/i18n/*.js`), by file name.
+/// One catalog module of the entries of both: `first`'s object with `more`'s entries added.
+fn joined(first: &str, more: &str) -> String {
+    let at = more.find("export default").expect("export default");
+    let open = at + more[at..].find('{').expect("{");
+    let inner = &more[open + 1..more.rfind('}').expect("}")];
+    let end = first.rfind('}').expect("}");
+    format!("{},{inner}}};\n", first[..end].trim_end())
+}
+
+/// Every catalog (`www/i18n/*.js`), by file name, each followed by the words of its
+/// language that the page shows on first use (`www/i18n-more/`, the same file name).
 fn catalogs() -> Vec<(String, String)> {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(CATALOG_DIR);
     let mut out: Vec<(String, String)> = std::fs::read_dir(&dir)
@@ -153,7 +163,10 @@ fn catalogs() -> Vec<(String, String)> {
         .filter(|p| p.extension().is_some_and(|x| x == "js"))
         .map(|p| {
             let name = p.file_name().unwrap().to_string_lossy().into_owned();
-            (name, std::fs::read_to_string(&p).unwrap())
+            let more = dir.with_file_name("i18n-more").join(&name);
+            let more = std::fs::read_to_string(&more)
+                .unwrap_or_else(|e| panic!("{}: {e}", more.display()));
+            (name, joined(&std::fs::read_to_string(&p).unwrap(), &more))
         })
         .collect();
     out.sort();

@@ -68,7 +68,8 @@ function showIgnored(items) {
   box.hidden = false;
 }
 
-const url = readUrl(window.location.search, text);
+let url = readUrl(window.location.search, text);
+if (url.ignored.length) url = await text.more().then(() => readUrl(window.location.search, text), () => url); // their words come on first use
 const { embed, charts } = url;
 // The URL keeps a language that was asked for (by the URL or the picker).
 const locale = chosen.from === "url" ? text.code : null;
@@ -129,6 +130,7 @@ function refreshEmbed() {
 }
 
 async function copyEmbed() {
+  await text.more().catch(() => {}); // the embed code's words (i18n-more/)
   embedCode.value = embedSnippet();
   embedBox.hidden = false;
   embedCode.focus();

@@ -50,7 +50,7 @@ test("from file://, Copy embed code says the page must be hosted first and gives
   await page.waitForSelector('html[data-app="ready"]', { timeout: 20000 });
   await page.click("[data-action=copy-embed]");
   await page.waitForFunction(() => document.getElementById("embed-status").textContent !== "");
-  const { default: en } = await import("../../www/i18n/en.js");
+  const { default: en } = await import("../../www/i18n-more/en.js"); // the embed code's words come on first use
   const file = "standalone/projectile-widget.js";
   const status = await page.textContent("#embed-status");
   assert.ok(status.startsWith(en["embed.file"].replace("{file}", file)), status);

@@ -7,6 +7,8 @@ import { parseNumber } from "../../www/js/params.js";
 import { english, loadText } from "../../www/js/text.js";
 import { readUrl, urlLocale } from "../../www/js/url.js";
 
+await english.more(); // the ignored parameters' words, as app.js loads them before it lists any
+
 test("the generated list names English first and every catalog", () => {
   assert.equal(LOCALES[0].code, "en");
   assert.deepEqual(LOCALES.map((l) => l.code).sort(), ["de", "en", "es", "fr", "ru"]);

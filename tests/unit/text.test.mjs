@@ -7,11 +7,14 @@ import { join } from "node:path";
 import { fileURLToPath } from "node:url";
 import en from "../../www/i18n/en.js";
 import labEn from "../../www/i18n-lab/en.js";
+import moreEn from "../../www/i18n-more/en.js";
 import { CHARTS, FLAGS, PARAMS, PLANETS, PROJECTILES } from "../../www/js/schema.js";
 import { escapeHtml, makeText, mathHtml, placeholders, plainText } from "../../www/js/text.js";
 
 const ROOT = fileURLToPath(new URL("../../", import.meta.url));
 const I18N = join(ROOT, "www/i18n");
+/** The words shown on first use, a catalog per language (js/text.js more()). */
+const MORE = join(ROOT, "www/i18n-more");
 
 function sources(dir) {
   return readdirSync(dir, { withFileTypes: true }).flatMap((e) =>
@@ -20,12 +23,13 @@ function sources(dir) {
 
 test("every literal key the page's modules use is in the English catalog", () => {
   const used = new Set();
-  for (const file of sources(join(ROOT, "www")).filter((f) => !f.includes("/i18n/"))) {
+  for (const file of sources(join(ROOT, "www")).filter((f) => !f.includes("/i18n/") && !f.includes("/i18n-more/"))) {
     for (const m of readFileSync(file, "utf8").matchAll(/\b(?:t|html|has)\(\s*"([\w.\-/^]+)"/g)) used.add(m[1]);
   }
   assert.ok(used.size > 80, `found ${used.size} keys`);
   // The lab's words (lab.*) are in its own catalog, loaded with it (www/i18n-lab/).
-  const missing = [...used].filter((k) => !(k in en) && !(k.startsWith("lab.") && k in labEn));
+  // The words shown on first use are in www/i18n-more/.
+  const missing = [...used].filter((k) => !(k in en) && !(k in moreEn) && !(k.startsWith("lab.") && k in labEn));
   assert.deepEqual(missing, []);
 });
 
@@ -80,6 +84,37 @@ test("every catalog is strict JSON inside `export default`, with English's keys 
       assert.deepEqual(placeholders(v), placeholders(en[k]), `${file} ${k}: placeholders`);
     }
   }
+});
+
+test("the first-use catalogs (www/i18n-more/) are strict JSON with English's keys and placeholders, and share no key with www/i18n", async () => {
+  const codes = readdirSync(I18N).filter((f) => f.endsWith(".js")).sort();
+  assert.deepEqual(readdirSync(MORE).filter((f) => f.endsWith(".js")).sort(), codes);
+  assert.ok(Object.keys(moreEn).length > 10);
+  assert.deepEqual(Object.keys(moreEn).filter((k) => k in en), [], "a key in both halves of English");
+  for (const file of codes) {
+    const src = readFileSync(join(MORE, file), "utf8");
+    const parsed = JSON.parse(src.slice(src.indexOf("{", src.indexOf("export default")), src.lastIndexOf("}") + 1));
+    const { default: catalog } = await import(join(MORE, file));
+    assert.deepEqual(parsed, catalog, `i18n-more/${file}: the module and its JSON agree`);
+    assert.deepEqual(Object.keys(catalog).sort(), Object.keys(moreEn).sort(), `i18n-more/${file}: keys`);
+    for (const [k, v] of Object.entries(catalog)) {
+      assert.equal(typeof v, "string", `i18n-more/${file} ${k}`);
+      assert.deepEqual(placeholders(v), placeholders(moreEn[k]), `i18n-more/${file} ${k}: placeholders`);
+    }
+  }
+});
+
+test("more() brings a language's first-use words, and English's where it lacks one", async () => {
+  const { default: de } = await import("../../www/i18n/de.js");
+  const { default: deMore } = await import("../../www/i18n-more/de.js");
+  const key = Object.keys(moreEn)[0];
+  const text = makeText(de, en, "de");
+  assert.equal(text.has(key), false, "not before more()");
+  await text.more();
+  assert.equal(text.t(key, {}), plainText(deMore[key]));
+  const partial = makeText({ "number.decimal": "," }, en, "xx"); // not a language of the page: English's words
+  await partial.more();
+  assert.equal(partial.html(key), makeText(moreEn).html(key));
 });
 
 test("html() escapes the text and its arguments, then renders the math notation", () => {

@@ -5,6 +5,8 @@ import { DEFAULTS } from "../../www/js/params.js";
 import { english as text } from "../../www/js/text.js";
 import { queryFor, readUrl } from "../../www/js/url.js";
 
+await text.more(); // the ignored parameters' words, as app.js loads them before it lists any
+
 test("valid parameters set the state", () => {
   const u = readUrl("?v0=55&theta0=30&k=0.000625&vacuum=1&charts=sweep,trajectory&embed", text);
   assert.deepEqual(u.values, { v0: 55, theta0: 30, k: 0.000625, vacuum: true });

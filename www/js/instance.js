@@ -98,7 +98,7 @@ export class Instance {
       dark: (dark, changed) => this.setDark(dark, changed),
     });
     this.probe = new Probe(scope, text, widget, () => this.surface.schedule());
-    this.exporter = once(() => import("./export.js").then(({ Exporter }) => new Exporter(scope, text, widget, () => this.lastGood,
+    this.exporter = once(() => Promise.all([import("./export.js"), text.more()]).then(([{ Exporter }]) => new Exporter(scope, text, widget, () => this.lastGood,
       (title, why) => this.messages.alert("calc", { title, text: why, dismissible: true }))));
     this.controls.sync();
     this.controls.wire();

@@ -9,6 +9,8 @@
 // catalog, the URL or an input can become other markup. t() drops the notation for aria
 // labels, messages and textContent. num() writes a number string in the reader's format
 // (the catalog's number.decimal). English is built in; loadText() imports another catalog.
+// The words the first view does not show (www/i18n-more/<code>.js) come with the code that
+// shows them: `await text.more()` before it uses them (docs/performance.md, Size).
 import en from "../i18n/en.js";
 import { LOCALES } from "./locales.js";
 
@@ -54,12 +56,14 @@ export function placeholders(s) {
  * (English), and a key missing from both is shown as the key itself.
  */
 export function makeText(catalog, fallback = en, code = "en") {
+  // The first-use words once more() has them: the language's, then English's.
+  const later = [{}, {}];
+  let loading = null;
   const decimal = typeof catalog["number.decimal"] === "string" ? catalog["number.decimal"] : ".";
   /** Every decimal point of a number in `s` (a dot between two digits) as the catalog's separator. */
   const num = decimal === "." ? (s) => String(s) : (s) => String(s).replace(/(\d)\.(\d)/g, `$1${decimal}$2`);
   const raw = (key) => {
-    if (Object.prototype.hasOwnProperty.call(catalog, key)) return catalog[key];
-    if (Object.prototype.hasOwnProperty.call(fallback, key)) return fallback[key];
+    for (const c of [catalog, later[0], fallback, later[1]]) if (Object.prototype.hasOwnProperty.call(c, key)) return c[key];
     return key;
   };
   return Object.freeze({
@@ -73,6 +77,14 @@ export function makeText(catalog, fallback = en, code = "en") {
     html: (key, args) => fill(notation(escapeHtml(raw(key))), args, escapeHtml),
     /** Whether the catalog (or the fallback) has the key. */
     has: (key) => raw(key) !== key,
+    /** Loads the first-use words (once; a failed load is tried again on the next call). */
+    more: () => {
+      loading ||= Promise.all([code, "en"].map(moreWords)).then((got) => got.forEach((c, i) => Object.assign(later[i], c)));
+      loading.catch(() => {
+        loading = null;
+      });
+      return loading;
+    },
   });
 }
 
@@ -80,6 +92,13 @@ export const english = makeText(en);
 
 /** The language codes the page has catalogs for (www/js/locales.js). */
 export const LOCALE_CODES = Object.freeze(LOCALES.map((l) => l.code));
+
+/** The first-use words of a language of LOCALES (www/i18n-more/), or of English. */
+async function moreWords(code) {
+  if (!LOCALE_CODES.includes(code)) code = "en";
+  // Only codes from the generated list reach the import: no path from the URL.
+  return (await import(`../i18n-more/${code}.js`)).default;
+}
 
 /** The text functions of a language of LOCALES (English for anything else). */
 export async function loadText(code) {

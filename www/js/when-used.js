@@ -71,7 +71,7 @@ export function wireOnDemand(inst) {
     inst.flight.relaunch();
   })));
   inst.kept = null;
-  onFirstUse(scope, buttons("keep", "clear-kept"), () => Boolean(inst.kept), once(() => import("./kept.js").then(({ KeptFlights }) => {
+  onFirstUse(scope, buttons("keep", "clear-kept"), () => Boolean(inst.kept), once(() => Promise.all([import("./kept.js"), text.more()]).then(([{ KeptFlights }]) => {
     if (inst.kept || scope.destroyed) return;
     inst.kept = new KeptFlights(scope, text, widget);
     inst.kept.wire();

@@ -28,7 +28,9 @@ const source = (rel) => import(pathToFileURL(join(root, rel)).href);
 const { PARAMS, FLAGS, CHARTS } = await source("www/js/schema.js");
 const { LOCALES } = await source("www/js/locales.js");
 const { plainText } = await source("www/js/text.js");
-const catalogs = Object.fromEntries(await Promise.all(LOCALES.map(async ({ code }) => [code, (await source(`www/i18n/${code}.js`)).default])));
+// Each language's words: the first view's (www/i18n/) and those shown on first use (www/i18n-more/).
+const catalogs = Object.fromEntries(await Promise.all(LOCALES.map(async ({ code }) =>
+  [code, { ...(await source(`www/i18n/${code}.js`)).default, ...(await source(`www/i18n-more/${code}.js`)).default }])));
 
 const MACHINE = "H5P.ProjectileWidget";
 const [MAJOR, MINOR] = [1, 0];

@@ -11,7 +11,8 @@
 //                           re-exports it, so course pages keep importing widget.js.
 // They live in DIST/js/, where the modules did, so every path they resolve at run time
 // (new URL("../widget.css", import.meta.url), the glue in ../pkg/, another language in
-// ../i18n/) means what it meant. The glue and the other catalogs stay separate files:
+// ../i18n/) means what it meant. The glue, the other catalogs and every catalog of the words
+// shown on first use (../i18n-more/) stay separate files:
 // the glue is loaded once the DOM is built, a catalog only in its language. The single
 // modules stay in DIST/js/ for scripts that import one of them, and for the code loaded on
 // first use (js/demand.js): a dynamic import("./x.js") stays one, of DIST/js/x.js (with
@@ -45,10 +46,14 @@ const keepApart = {
     // esbuild would bundle every catalog that `import(`../i18n/${code}.js`)` can reach (the
     // self-contained builds want that); here it becomes an import of a URL esbuild leaves alone.
     build.onLoad({ filter: /[\/]js[\/]text\.js$/ }, (args) => {
-      const source = readFileSync(args.path, "utf8");
-      const from = "import(`../i18n/${code}.js`)";
-      if (!source.includes(from)) throw new Error(`js/text.js changed: ${from} not found`);
-      return { contents: source.replace(from, "import(new URL(`../i18n/${code}.js`, import.meta.url).href)"), loader: "js" };
+      let source = readFileSync(args.path, "utf8");
+      // The same for the first-use words (../i18n-more/), English's too: no catalog in the bundle.
+      for (const dir of ["i18n", "i18n-more"]) {
+        const from = `import(\`../${dir}/\${code}.js\`)`;
+        if (!source.includes(from)) throw new Error(`js/text.js changed: ${from} not found`);
+        source = source.replace(from, `import(new URL(\`../${dir}/\${code}.js\`, import.meta.url).href)`);
+      }
+      return { contents: source, loader: "js" };
     });
   },
 };
