@@ -123,7 +123,8 @@ const clsOf = (shifts) => {
 };
 
 const widgetReady = () =>
-  window.__readyAt && /\d/.test(document.querySelector('[data-readout="asymptote.analytic"]')?.textContent || "")
+  // the trajectory's text alternative holds this launch's numbers (the results panel's tables are built when first seen)
+  window.__readyAt && /\d/.test(document.querySelector('[data-desc="trajectory"]')?.textContent || "")
     ? window.__readyAt
     : false;
 const blankReady = () => performance.getEntriesByType("navigation")[0]?.loadEventEnd || false;

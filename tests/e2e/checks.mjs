@@ -8,12 +8,14 @@
 // text field without an inline error shows the state; an inline error is visible and non-empty
 // where a field is marked invalid, and not left beside a field that shows the current valid
 // value; no alert in the widget's alert area (a calculation failure).
+import { built } from "./lib.mjs";
 
 /**
  * Everything checked in the page itself, with the page's own modules: {problems, compared,
  * skipped} (compared: readouts equal to solve(); skipped: readout keys that are not solve() paths).
  */
-export function pageCheck(page) {
+export async function pageCheck(page) {
+  await built(page); // the results panel's tables too (they are built when first seen)
   return page.evaluate(async () => {
     const imp = (p) => import(new URL(p, document.baseURI).href);
     const [api, fmt, textMod, params, readouts] = await Promise.all(

@@ -2,12 +2,15 @@
 // attributes stay in sync, elements stay independent, bad attributes alert without throwing.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { useEnv, withPage } from "./lib.mjs";
+import { built, useEnv, withPage } from "./lib.mjs";
 
 const env = useEnv();
 const PAGE = "examples/element.html";
 const ready = (page) => page.waitForFunction(() => ["a", "b"].every((id) => document.getElementById(id).dataset.state === "ready"));
-const x11 = (page, id) => page.textContent(`#${id} [data-readout="asymptote.analytic"]`);
+const x11 = async (page, id) => {
+  await built(page); // the results panel's tables are built when first seen
+  return page.textContent(`#${id} [data-readout="asymptote.analytic"]`);
+};
 
 test("attributes draw the launch; setAttribute redraws; two elements stay independent", () => withPage(env, {}, async ({ page }) => {
   await page.goto(new URL(PAGE, env.baseUrl).href);

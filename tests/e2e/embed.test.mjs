@@ -1,7 +1,7 @@
 // Embedding: ?embed=1 shows only charts and controls and fits 320–360 px; "Copy embed code".
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { queryOf, readout, useEnv, withPage } from "./lib.mjs";
+import { built, queryOf, readout, useEnv, withPage } from "./lib.mjs";
 import { CHARTS } from "../../www/js/schema.js";
 
 const env = useEnv();
@@ -128,5 +128,6 @@ test("the page in a sandboxed iframe (allow-scripts only, an opaque origin, as L
   await page.goto(new URL("sandbox-test.html", env.baseUrl).href);
   const frame = page.frameLocator("iframe");
   await frame.locator('html[data-app="ready"]').waitFor({ timeout: 20000 });
+  await built(page.frames().find((f) => f !== page.mainFrame())); // the results' tables (hidden in an embed) are built when asked
   assert.equal(await frame.locator('[data-readout="asymptote.analytic"]').textContent(), "293.9");
 }));

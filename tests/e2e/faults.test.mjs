@@ -15,7 +15,7 @@ import { copyFileSync, mkdtempSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { fileURLToPath, pathToFileURL } from "node:url";
-import { canvasHashes, readout, useEnv, withPage } from "./lib.mjs";
+import { built, canvasHashes, readout, useEnv, withPage } from "./lib.mjs";
 import en from "../../www/i18n/en.js";
 import { MAX_RESTARTS } from "../../www/js/wasm.js";
 
@@ -157,6 +157,7 @@ test("the offline single file recovers from a trap too (a fresh copy of its inli
   copyFileSync(join(DIST, "projectile-widget.html"), join(dir, "projectile-widget.html"));
   await page.goto(pathToFileURL(join(dir, "projectile-widget.html")).href);
   await page.waitForSelector('html[data-app="ready"]', { timeout: 20000 });
+  await built(page); // the results panel's tables, read below
   await page.evaluate(() => {
     window.__pwTrap = 1;
   });

@@ -100,16 +100,39 @@ export async function openPage(env, options = {}) {
 
 /**
  * Navigate to `path` (relative to BASE_URL) and wait until the first result is drawn and
- * what it deferred (the best angle, the charts that need the sweep: [data-deferred]) is in.
+ * what it deferred (the best angle, the charts that need the sweep: [data-deferred]) is in,
+ * and the results panel's tables are built (built()).
  */
 export async function gotoReady(env, page, path = "") {
-  await page.goto(new URL(path, env.baseUrl).href);
-  await page.waitForSelector('html[data-app="ready"]', { timeout: 20000 });
-  await settled(page);
+  await gotoFirstView(env, page, path);
+  await built(page);
 }
 
-/** Wait until no widget on the page still owes what its first drawing deferred (js/instance.js settle()). */
-export const settled = (page) => page.waitForFunction(() => !document.querySelector(".pw[data-deferred]"), null, { timeout: 20000 });
+/** gotoReady() without built(): the page as its first view leaves it. */
+export async function gotoFirstView(env, page, path = "") {
+  await page.goto(new URL(path, env.baseUrl).href);
+  await page.waitForSelector('html[data-app="ready"]', { timeout: 20000 });
+  await page.waitForFunction(() => !document.querySelector(".pw[data-deferred]"), null, { timeout: 20000 });
+}
+
+/** Wait until no widget on the page still owes what its first drawing deferred (js/instance.js settle()), then built(). */
+export const settled = async (page) => {
+  await page.waitForFunction(() => !document.querySelector(".pw[data-deferred]"), null, { timeout: 20000 });
+  await built(page);
+};
+
+/**
+ * What a widget builds when it first nears the screen, built now: the results panel's tables
+ * (js/when-used.js wireResults; the event `projectile-build-all` asks every widget for them).
+ */
+export async function built(page) {
+  const pending = await page.evaluate(() => {
+    const some = document.querySelector(".pw [data-results][data-pending]") !== null;
+    if (some) document.dispatchEvent(new Event("projectile-build-all"));
+    return some;
+  });
+  if (pending) await page.waitForFunction(() => !document.querySelector(".pw [data-results][data-pending]"), null, { timeout: 20000 });
+}
 
 /**
  * Run `fn(s)` on a fresh page, s = openPage(env, options.context) = {context, page, problems}.
@@ -134,10 +157,14 @@ export async function withPage(env, options, fn) {
   }
 }
 
-export const readout = (page, key) => page.locator(`[data-readout="${key}"]`).first().textContent();
+export const readout = async (page, key) => {
+  await built(page);
+  return page.locator(`[data-readout="${key}"]`).first().textContent();
+};
 
 /** Map of every data-readout key to its text. */
-export function allReadouts(page) {
+export async function allReadouts(page) {
+  await built(page);
   return page.$$eval("[data-readout]", (els) => Object.fromEntries(els.map((e) => [e.dataset.readout, e.textContent])));
 }
 

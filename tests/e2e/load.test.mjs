@@ -1,7 +1,7 @@
 // Default load: every chart drawn, the paper's Figure 4 numbers, text alternatives, layout.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { allReadouts, canvasInfo, readout, useEnv, withPage } from "./lib.mjs";
+import { allReadouts, built, canvasInfo, gotoFirstView, readout, useEnv, withPage } from "./lib.mjs";
 import { PARAM_NAMES } from "../../www/js/params.js";
 import { CHARTS } from "../../www/js/schema.js";
 
@@ -155,13 +155,13 @@ test("a friendly message when WebAssembly cannot be loaded", () => withPage(env,
 // The size budget (docs/performance.md, Size) counts the files dist/index.html names, as `cargo xtask dist`
 // lists them: the page must load exactly those, the page's bundle and its shared chunk
 // (xtask/npm/pack.mjs), not the single modules.
-test("the page loads exactly the files its head names: two stylesheets, the page's bundle and its chunk, the glue, the wasm", () => withPage(env, {
+test("the page loads exactly the files its head names: two stylesheets, the page's bundle and its chunk, the glue, the wasm; the results' tables bring theirs when first seen", () => withPage(env, {
   before: ({ page }) => {
     page.__loaded = [];
     page.on("request", (r) => page.__loaded.push(new URL(r.url()).pathname.replace(/^\//, "")));
   },
-  path: "",
 }, async ({ page }) => {
+  await gotoFirstView(env, page);
   const named = await page.evaluate(() => [...new Set([...document.querySelectorAll("head link[href], head script[src]")]
     .map((e) => e.getAttribute("href") ?? e.getAttribute("src")).filter((u) => !u.includes(":")))]);
   const loaded = page.__loaded.filter((p) => p !== "" && p !== "index.html");
@@ -169,6 +169,10 @@ test("the page loads exactly the files its head names: two stylesheets, the page
   if (named.includes("js/page.js")) {
     assert.equal(named.filter((u) => /^js\/shared-\w+\.js$/.test(u)).length, 1, `one shared chunk: ${named}`);
     assert.ok(!loaded.some((p) => /^js\/(params|text|instance)\.js$/.test(p)), "no single module");
+    // The results panel's tables (js/when-used.js wireResults): their module, its one helper and their words.
+    await built(page);
+    const later = [...new Set(page.__loaded)].filter((p) => !loaded.includes(p) && p !== "" && p !== "index.html").sort();
+    assert.deepEqual(later, ["i18n-more/en.js", "js/format.js", "js/markup-results.js"]);
   }
 }));
 

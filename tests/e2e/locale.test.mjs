@@ -3,10 +3,13 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readout, useEnv, withPage } from "./lib.mjs";
-import en from "../../www/i18n/en.js";
+import enFirst from "../../www/i18n/en.js";
+import enMore from "../../www/i18n-more/en.js";
 import { makeText } from "../../www/js/text.js";
 
 const env = useEnv();
+/** A language's words: the first view's and those shown on first use (www/i18n-more/). */
+const en = { ...enFirst, ...enMore };
 const LOCALES = ["ru", "es", "de", "fr"];
 const KEY_RE = /\b(?:action|alert|chart|charts|check|col|controls|desc|embed|flag|flags|language|live|locale|page|param|planet|planets|preset|presets|probe|results|share|table|unit|url|working)\.[\w./^-]+/;
 
@@ -32,7 +35,7 @@ async function visibleText(page) {
 
 for (const code of LOCALES) {
   test(`?locale=${code}: the whole page in its language, decimal comma, typed comma accepted`, () => withPage(env, { path: `?locale=${code}` }, async ({ page }) => {
-    const { default: catalog } = await import(`../../www/i18n/${code}.js`);
+    const catalog = { ...(await import(`../../www/i18n/${code}.js`)).default, ...(await import(`../../www/i18n-more/${code}.js`)).default };
     assert.equal(await page.getAttribute("html", "lang"), code);
     assert.equal(await page.getAttribute("[data-widget-root]", "lang"), code);
     assert.equal(await page.inputValue('[data-action="locale"]'), code);
@@ -88,6 +91,8 @@ test("mount({locale}) builds a widget in that language beside an English one", (
     document.body.append(el);
     const w = mount(el, { locale: "ru", charts: ["trajectory"] });
     const ok = await w.ready;
+    document.dispatchEvent(new Event("projectile-build-all")); // the results' tables are built when first seen
+    while (el.querySelector("[data-results][data-pending]")) await new Promise((done) => setTimeout(done, 20));
     const out = { ok, lang: el.lang, locale: w.locale, label: el.querySelector("label").textContent, x: el.querySelector('[data-readout="asymptote.analytic"]').textContent };
     w.destroy();
     return out;

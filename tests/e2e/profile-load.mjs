@@ -2,7 +2,8 @@
 //   cargo xtask serve --port 8123 &
 //   BASE_URL=http://127.0.0.1:8123/ node tests/e2e/profile-load.mjs
 // Records a Chromium trace of one page load at devicePixelRatio 2 and sums the
-// main thread's top-level events by name, up to the moment the readouts are filled.
+// main thread's top-level events by name, up to the moment the trajectory's text alternative
+// holds the launch's numbers (the first view's readouts are filled then).
 import { setup } from "./lib.mjs";
 
 const env = await setup();
@@ -11,7 +12,7 @@ try {
   await env.browser.startTracing(page, { categories: ["devtools.timeline", "v8.execute", "disabled-by-default-devtools.timeline"] });
   await page.goto(env.baseUrl, { waitUntil: "commit" });
   const ready = await page.waitForFunction(
-    () => (/\d/.test(document.querySelector('[data-readout="asymptote.analytic"]')?.textContent || "") ? performance.now() : false),
+    () => (/\d/.test(document.querySelector('[data-desc="trajectory"]')?.textContent || "") ? performance.now() : false),
     null,
     { polling: "raf" },
   );

@@ -37,7 +37,7 @@ function storage() {
 
 export class Controls {
   /**
-   * `on`: {apply(values), changed(), reset(), exportCsv(), exportPng(chart), tableOpened()}.
+   * `on`: {apply(values), changed(), reset(), exportCsv(), exportPng(chart)}.
    */
   constructor(scope, text, messages, state, on) {
     this.scope = scope;
@@ -268,9 +268,5 @@ export class Controls {
     }
     scope.$("[data-controls]").addEventListener("submit", (ev) => ev.preventDefault());
     this.wireFolds();
-    const data = scope.$('[data-section="data"]');
-    data.addEventListener("toggle", () => {
-      if (data.open) on.tableOpened();
-    });
   }
 }

@@ -14,11 +14,11 @@ import { widgetMarkup } from "./markup.js";
 import { Messages } from "./messages.js";
 import { DEFAULTS, FLAGS, PARAM, launchParams } from "./params.js";
 import { Probe } from "./probe.js";
-import { liveSummary, updateDescriptions, updateReadouts, updateTable } from "./readouts.js";
+import { liveSummary, updateDescriptions, updateReadouts } from "./readouts.js";
 import { Surface } from "./surface.js";
 import { english, loadText } from "./text.js";
 import { ensureStylesheet, loadWasm, watchWasm } from "./wasm.js";
-import { wireLab, wireOnDemand, wireZoom } from "./when-used.js";
+import { wireLab, wireOnDemand, wireResults, wireZoom } from "./when-used.js";
 
 /** The parameters and flags of a state, as get() returns them (and set() takes back). */
 export const stateOf = (s) => ({
@@ -91,7 +91,6 @@ export class Instance {
       },
       exportCsv: (below) => this.exporter().then((e) => e.csv(below)),
       exportPng: (chart) => this.exporter().then((e) => e.png(chart, this.canvases[chart])),
-      tableOpened: () => updateTable(scope, text, this.widget),
     });
     this.surface = new Surface(scope, this.canvases, {
       frame: ({ resized }) => this.frame(resized),
@@ -104,6 +103,7 @@ export class Instance {
     this.controls.wire();
     wireOnDemand(this);
     wireLab(this);
+    wireResults(this);
     this.lazy = new LazyCharts(scope, this.canvases, widget);
     wireZoom(this, this.canvases.trajectory); // before the probe: a pan stops the probe reading
     this.probe.wire(this.canvases.trajectory);
@@ -320,7 +320,7 @@ export class Instance {
     this.probe.relaunch(params.theta0);
     this.flight?.relaunch();
     this.showClock();
-    updateTable(scope, text, this.widget);
+    this.results?.table();
     this.messages.announce(() => this.result && liveSummary(text, this.result));
     this.root.dataset.state = "ready";
     this.notify({ params: { ...params }, result: r });

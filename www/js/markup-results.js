@@ -1,6 +1,8 @@
 // The results panel: x_as by every method, the apex and impact by every model, the
-// data table and the "working" coefficients. Same rules as markup.js.
-import { mathHtml } from "./text.js";
+// data table and the "working" coefficients. Same rules as markup.js. Loaded on first use,
+// when the panel first nears the screen (when-used.js wireResults), with its words
+// (i18n-more/); it imports no module that holds state, so it brings no second copy.
+import { fmtAngle, fmtMeasure, getPath } from "./format.js";
 
 /** Rows of the data table. */
 export const TABLE_ROWS = 25;
@@ -23,7 +25,7 @@ const MODELS = ["analytic", "numeric", "exact"];
 /**
  * The working panel: coefficient, its symbol or definition, and the paper's formula it
  * comes from. The symbols are math, the same in every language, so they live here and not
- * in the catalogs (rendered with the catalogs' notation, text.js mathHtml).
+ * in the catalogs (rendered with the catalogs' notation, text.js mathHtml, as text.math).
  */
 const WORKING = [
   ["alpha1", "*α*_{1}", "(5)"],
@@ -132,8 +134,8 @@ const REAL_TERMS = [
 
 function realForm(text) {
   const rows = REAL_TERMS.map(([n, head, tail, parts]) => `
-              <tr><th scope="row">${mathHtml(head)}<span data-readout="working.real.form${n}">—</span>${mathHtml(tail)}
-                <span class="sub-label">${parts.map(([k, s]) => `${mathHtml(s)} = <span data-readout="working.real.${k}">—</span>`).join(", ")}</span></th>
+              <tr><th scope="row">${text.math(head)}<span data-readout="working.real.form${n}">—</span>${text.math(tail)}
+                <span class="sub-label">${parts.map(([k, s]) => `${text.math(s)} = <span data-readout="working.real.${k}">—</span>`).join(", ")}</span></th>
                 <td class="num" data-readout="working.real.term${n}">—</td></tr>`).join("");
   return `
           <div class="table-wrap">
@@ -141,7 +143,7 @@ function realForm(text) {
               <caption>${text.html("working.real.caption")}</caption>
               <thead><tr><th scope="col">${text.html("working.real.term")}</th><th scope="col" class="num">${text.html("working.real.value")}</th></tr></thead>
               <tbody>${rows}
-                <tr><th scope="row">${mathHtml("*x*_{as} (11)")}</th><td class="num" data-readout="working.real.sum">—</td></tr>
+                <tr><th scope="row">${text.math("*x*_{as} (11)")}</th><td class="num" data-readout="working.real.sum">—</td></tr>
               </tbody>
             </table>
             <p class="hint">${text.html("working.real.rule")}</p>
@@ -154,7 +156,7 @@ function working(text) {
           <summary>${text.html("working.summary")}</summary>
           <p class="hint">${text.html("working.hint")}</p>
           <dl class="working-list">
-            ${WORKING.map(([k, symbol, ref]) => `<div><dt>${mathHtml(symbol)} <span class="ref">${ref}</span></dt><dd data-readout="working.${k}">—</dd></div>`).join("")}
+            ${WORKING.map(([k, symbol, ref]) => `<div><dt>${text.math(symbol)} <span class="ref">${ref}</span></dt><dd data-readout="working.${k}">—</dd></div>`).join("")}
           </dl>
           <p class="formula">${text.html("working.formula")}</p>
           ${realForm(text)}
@@ -214,14 +216,37 @@ function vacuumOptimumTable(text) {
           </div>`;
 }
 
-/** The results panel. */
-export function resultsMarkup(id, text) {
+/** What the results panel holds under its heading (markup.js writes the panel and its heading). */
+export function resultsBody(text) {
   return `
-      <section class="panel results" aria-labelledby="${id("results-heading")}">
-        <h2 id="${id("results-heading")}">${text.html("results.heading")}</h2>
         <div class="tables">${vacuumTable(text)}${vacuumOptimumTable(text)}<div class="drag-only">${asymptoteTable(text)}</div><div class="drag-only">${eventsTable(text)}</div><div class="drag-only">${optimumTable(text)}</div>
         </div>
         ${dataTable(text)}
-        <div class="drag-only">${working(text)}</div>
-      </section>`;
+        <div class="drag-only">${working(text)}</div>`;
+}
+
+const FORMAT = { measure: fmtMeasure, angle: fmtAngle };
+
+/** Fill the data table (only while it is open). */
+export function updateTable(scope, text, widget) {
+  const details = scope.$('[data-section="data"]');
+  if (!details || !details.open || !widget) return;
+  let pts;
+  try {
+    pts = widget.points(TABLE_ROWS);
+  } catch {
+    pts = [];
+  }
+  const rows = [];
+  for (const p of Array.isArray(pts) ? pts : []) {
+    const tr = document.createElement("tr");
+    for (const [key, format] of TABLE_COLUMNS) {
+      const td = document.createElement("td");
+      td.className = "num";
+      td.textContent = text.num(FORMAT[format](getPath(p, key)));
+      tr.append(td);
+    }
+    rows.push(tr);
+  }
+  scope.$("[data-points]").replaceChildren(...rows);
 }

@@ -1,10 +1,9 @@
 // The widget's markup: constant templates whose words come from the catalog as
 // safe markup (text.html escapes, see text.js), plus generated ids. Nothing from
 // the URL, an input or a caller is ever put here; values are written later with
-// textContent. The results panel is in markup-results.js.
+// textContent. What the results panel holds is in markup-results.js, loaded on first use.
 import { fmtPlain } from "./format.js";
 import { BALL_NAMES, PARAM, PARAM_NAMES, PLANETS, PROJECTILES, FLAGS, sliderRange } from "./params.js";
-import { resultsMarkup } from "./markup-results.js";
 
 /** The parameters a student drags most: never folded away, next to the trajectory. */
 const PRIMARY = ["v0", "theta0"];
@@ -221,6 +220,17 @@ function controlsMarkup(id, text) {
         </div>
       </form>
     </section>`;
+}
+
+/**
+ * The results panel, its heading alone: the tables, the data table and the working come when
+ * it first nears the screen (markup-results.js, when-used.js wireResults).
+ */
+function resultsMarkup(id, text) {
+  return `
+      <section class="panel results" aria-labelledby="${id("results-heading")}" data-results>
+        <h2 id="${id("results-heading")}">${text.html("results.heading")}</h2>
+      </section>`;
 }
 
 /**

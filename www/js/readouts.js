@@ -1,9 +1,6 @@
 // Everything written from a solve() result: the data-readout cells, the charts'
-// text alternatives, the data table and the live summary.
-import { fmtAngle, fmtMeasure, fmtPlain, fmtSigDigits, fmtVterm, getPath, isNum, readoutText } from "./format.js";
-import { TABLE_COLUMNS, TABLE_ROWS } from "./markup-results.js";
-
-const FORMAT = { measure: fmtMeasure, angle: fmtAngle };
+// text alternatives and the live summary (the data table: markup-results.js).
+import { fmtPlain, fmtSigDigits, fmtVterm, getPath, isNum, readoutText } from "./format.js";
 
 /** "not valid here (V0√k < 0.0764)" where solve() gives no (13), else undefined. */
 export function invalid13(text, r) {
@@ -105,28 +102,4 @@ export function liveSummary(text, r) {
     x11: v("asymptote.analytic"), xexact: v("asymptote.exact"),
     h: v("apex.exact.y"), l: v("impact.exact.x"), t: v("impact.exact.t"),
   }) + text.t("live.optimum", { theta0: v("optimum.exact.theta0"), l: v("optimum.exact.range") }) + ball;
-}
-
-/** Fill the data table (only while it is open). */
-export function updateTable(scope, text, widget) {
-  const details = scope.$('[data-section="data"]');
-  if (!details || !details.open || !widget) return;
-  let pts;
-  try {
-    pts = widget.points(TABLE_ROWS);
-  } catch {
-    pts = [];
-  }
-  const rows = [];
-  for (const p of Array.isArray(pts) ? pts : []) {
-    const tr = document.createElement("tr");
-    for (const [key, format] of TABLE_COLUMNS) {
-      const td = document.createElement("td");
-      td.className = "num";
-      td.textContent = text.num(FORMAT[format](getPath(p, key)));
-      tr.append(td);
-    }
-    rows.push(tr);
-  }
-  scope.$("[data-points]").replaceChildren(...rows);
 }

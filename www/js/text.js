@@ -75,6 +75,8 @@ export function makeText(catalog, fallback = en, code = "en") {
     t: (key, args) => fill(plainText(raw(key)), args),
     /** Safe markup with the placeholders filled (arguments escaped). */
     html: (key, args) => fill(notation(escapeHtml(raw(key))), args, escapeHtml),
+    /** Language-neutral math in the catalogs' notation, as safe markup (mathHtml). */
+    math: mathHtml,
     /** Whether the catalog (or the fallback) has the key. */
     has: (key) => raw(key) !== key,
     /** Loads the first-use words (once; a failed load is tried again on the next call). */

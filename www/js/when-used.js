@@ -1,11 +1,12 @@
 // What a widget (js/instance.js) wires at build but loads on first use: the zoom, the
-// flight in motion, the kept flights, presentation and the lab. Each sets its field of the
+// flight in motion, the kept flights, presentation, the lab and the results panel's tables. Each sets its field of the
 // instance (`zoom`, `flight`, `kept`, `presentation`) once its module is there, null until
 // then; the press that asked for it is replayed (demand.js).
 import { once, onFirstUse } from "./demand.js";
 import { errorText } from "./dom.js";
 import { getPath } from "./format.js";
 import { validateParams } from "./params.js";
+import { updateReadouts } from "./readouts.js";
 
 /**
  * Zoom (zoom.js): null until first used, by its buttons, their keys, Ctrl + wheel or a
@@ -99,4 +100,52 @@ export function wireLab(inst) {
   const lab = scope.$('[data-action="lab"]');
   lab?.addEventListener("click", () => import("./lab-panel.js").then((m) => m.openLab(inst, lab, validateParams)).catch((e) =>
     inst.messages.alert("calc", { title: text.t("action.lab"), text: errorText(e, text), dismissible: true })));
+}
+
+/** How far outside the viewport the results panel counts as seen (as the charts, lazy.js). */
+const RESULTS_MARGIN = 200;
+
+/**
+ * The results panel's tables, data table and working (markup-results.js and their words,
+ * i18n-more/): built when the panel first comes within RESULTS_MARGIN px of the screen, before
+ * printing, on `document.dispatchEvent(new Event("projectile-build-all"))` (a script that
+ * reads the tables; the tests), or at once without IntersectionObserver. Until
+ * then the panel is its heading, marked [data-pending]; `inst.results` is null, then {table()}.
+ */
+export function wireResults(inst) {
+  const { scope, text } = inst;
+  const panel = scope.$("[data-results]");
+  inst.results = null;
+  if (!panel) return;
+  panel.dataset.pending = "";
+  let io = null;
+  const build = once(() => Promise.all([import("./markup-results.js"), text.more()]).then(([m]) => {
+    if (inst.results || scope.destroyed) return;
+    io?.disconnect();
+    const tpl = document.createElement("template");
+    tpl.innerHTML = m.resultsBody(text);
+    panel.append(tpl.content);
+    const table = () => m.updateTable(scope, text, inst.widget);
+    const data = scope.$('[data-section="data"]');
+    scope.listen(data, "toggle", () => {
+      if (data.open) table();
+    });
+    inst.results = { table };
+    if (inst.result) updateReadouts({ $$: (s) => panel.querySelectorAll(s) }, text, inst.result, inst.state.k);
+    delete panel.dataset.pending;
+  }));
+  const start = () => {
+    build().catch(() => {}); // offline: tried again when next asked
+  };
+  scope.listen(document, "projectile-build-all", start);
+  scope.listen(window, "beforeprint", start);
+  if (typeof IntersectionObserver !== "function") {
+    start();
+    return;
+  }
+  io = new IntersectionObserver((entries) => {
+    if (entries.some((e) => e.isIntersecting)) start();
+  }, { rootMargin: `${RESULTS_MARGIN}px 0px` });
+  io.observe(panel);
+  scope.cleanups.push(() => io.disconnect());
 }
