@@ -36,7 +36,7 @@ if (picker) {
   picker.value = text.code;
   picker.addEventListener("change", () => {
     // A new language is a new page: the URL holds the state and now the choice.
-    const q = new URLSearchParams(queryFor(current, { embed, charts, locale: picker.value }));
+    const q = new URLSearchParams(queryFor(current, { embed, charts, locale: picker.value, task, lock, origin }));
     window.location.assign(`${window.location.pathname}?${q}${window.location.hash}`);
   });
 }
@@ -69,7 +69,7 @@ function showIgnored(items) {
 }
 
 const url = readUrl(window.location.search, text);
-const { embed, charts } = url;
+const { embed, charts, task, lock, origin } = url;
 // The URL keeps a language that was asked for (by the URL or the picker).
 const locale = chosen.from === "url" ? text.code : null;
 document.documentElement.classList.toggle("embed", embed);
@@ -81,7 +81,7 @@ let urlTimer = 0;
 
 function writeUrl() {
   try {
-    const query = queryFor(current, { embed, charts, locale });
+    const query = queryFor(current, { embed, charts, locale, task, lock, origin });
     if (`?${query}` !== window.location.search) {
       history.replaceState(history.state, "", `${window.location.pathname}?${query}${window.location.hash}`);
     }
@@ -107,7 +107,7 @@ function embedSnippet() {
   if (fromFile) return elementSnippet();
   const src = new URL(window.location.href);
   src.hash = "";
-  src.search = queryFor(current, { embed: true, charts, locale });
+  src.search = queryFor(current, { embed: true, charts, locale, task, lock });
   return `<iframe src="${escapeHtml(src.href)}" width="100%" height="${EMBED_HEIGHT}" ` +
     `title="${escapeHtml(text.t("embed.title"))}" loading="lazy" style="border:0"></iframe>`;
 }
@@ -156,6 +156,8 @@ const handle = mount(root, {
   ...current,
   locale: text.code,
   ...(charts ? { charts } : {}),
+  ...(task ? { task } : {}),
+  lock,
   onChange({ params, result }) {
     current = { ...params };
     currentK = result && result.ball ? result.ball.k : params.k ?? currentK;
@@ -164,6 +166,19 @@ const handle = mount(root, {
     refreshEmbed();
   },
 });
+// A score goes to the page that embeds this one, only to the origin it named (?origin=
+// https://lms.example: an origin, never "*").
+const parentOrigin = (() => {
+  try {
+    const o = new URL(origin).origin;
+    return o === "null" ? null : o;
+  } catch {
+    return null;
+  }
+})();
+if (parentOrigin && window.parent !== window) {
+  root.addEventListener("projectile-score", (ev) => window.parent.postMessage({ type: "projectile-score", ...ev.detail }, parentOrigin));
+}
 handle.ready.then((ok) => {
   document.documentElement.dataset.app = ok ? "ready" : "error";
   writeUrl(); // replace hostile/invalid query parameters right away

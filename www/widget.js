@@ -16,6 +16,7 @@ import { Instance, stateOf } from "./js/instance.js";
 import { chooseLocale } from "./js/locale.js";
 import { CHARTS, DEFAULTS, FLAGS, PARAM_NAMES, validateCharts, validateParams } from "./js/params.js";
 import { ownCopy } from "./js/own.js";
+import { lockOf, lockedChange } from "./js/task.js";
 import { english } from "./js/text.js";
 import { isTrap, loadWasm, restartWasm } from "./js/wasm.js";
 
@@ -49,12 +50,15 @@ export { CHARTS, DEFAULTS, FLAGS, PARAM_NAMES };
 /**
  * Build a widget inside `element`.
  *
- * options: {v0, theta0, k, g, h0, vacuum, compare, twoterm, charts, locale, onChange}
+ * options: {v0, theta0, k, g, h0, vacuum, compare, twoterm, charts, locale, onChange, task, lock}
  *   charts    subset of CHARTS (default: all)
  *   locale    a language of js/locales.js ("ru", "de-AT", …); an unknown one is
  *             ignored and the browser's languages decide, then English
  *   onChange  called with {params, result} after every successful recompute
  *             (the element also receives a "projectile-change" CustomEvent)
+ *   task      a challenge, {task: "hit" | "predict" | "best-angle", seed, tries, …} or its
+ *             query ("hit&seed=7"); each answer raises "projectile-score" (docs/challenges.md)
+ *   lock      parameters fixed at their values: ["v0", "g"] or "v0,g"
  *
  * Returns a handle {set(params), get(), destroy(), ready, element}:
  *   set(params)  validates (throws an Error with param, reason, value, min, max
@@ -76,16 +80,21 @@ export function mount(element, options = {}) {
     throw Object.assign(new TypeError("mount: options must be an object (or left out)"), { param: "options", reason: "wrong-type" });
   }
   const text = english; // API errors are thrown at once, in English
+  const given = options;
   options = ownCopy(options); // own names only, each read once
-  const values = validateParams(options, text, ["charts", "onChange", "locale"]);
+  const values = validateParams(options, text, ["charts", "onChange", "locale", "task", "lock"]);
   const charts = validateCharts(options.charts, text);
   const { code } = chooseLocale({ option: options.locale, languages: navigator.languages || [] });
-  const inst = new Instance(element, { values, charts, onChange: options.onChange, locale: code });
+  const locked = lockOf(options.lock);
+  const inst = new Instance(element, { values, charts, onChange: options.onChange, locale: code, locked,
+    // a task's settings object, copied as the options are (ownCopy empties nested objects)
+    task: typeof options.task === "object" ? ownCopy(Object.getOwnPropertyDescriptor(given, "task").value) : options.task });
   let reading = false; // inside validateParams: a getter of `params` runs caller code
   const reentrant = (key) => Object.assign(new Error(text.t(key)), { param: "set", reason: "reentrant" });
   return Object.freeze({
     element,
     locale: code,
+    locked: inst.locked,
     ready: inst.ready,
     set(params) {
       if (inst.destroyed) throw Object.assign(new Error("set: the widget was destroyed"), { param: "widget", reason: "destroyed" });
@@ -100,6 +109,8 @@ export function mount(element, options = {}) {
       } finally {
         reading = false;
       }
+      const refused = lockedChange(values, inst.locked, inst.state);
+      if (refused) throw refused;
       inst.applyValues(values);
       return { ...inst.state };
     },

@@ -89,9 +89,21 @@ export class Controls {
     // In ball mode k is the ball's: shown (clamped on the slider), not set.
     scope.slider("k").disabled = state.ball;
     scope.numberField("k").readOnly = state.ball;
+    for (const name of this.locked || []) this.lock(name);
     const vterm = scope.$('[data-readout="vterm"]');
     if (vterm) vterm.textContent = this.text.num(fmtVterm(state.k));
     this.syncPresets();
+  }
+
+  /** A parameter fixed by the task (task.js): its value shown read-only, and said to be fixed. */
+  lock(name) {
+    const { scope } = this;
+    scope.slider(name).disabled = true;
+    scope.numberField(name).readOnly = true;
+    scope.$(`[data-param="${name}"]`).dataset.locked = "";
+    const note = scope.root.querySelector(`#${scope.id(`${name}-range`)}`);
+    note.className = "hint";
+    note.textContent = this.text.t("lock.fixed");
   }
 
   /** aria-pressed on the preset buttons whose values are all current. */

@@ -34,7 +34,7 @@ export function defineElement(mount) {
 
   class ProjectileWidget extends HTMLElement {
     static get observedAttributes() {
-      return [...NAMES, "charts", "locale"];
+      return [...NAMES, "charts", "locale", "task", "lock"];
     }
 
     constructor() {
@@ -65,6 +65,8 @@ export function defineElement(mount) {
         ...values,
         charts: chartsOf(this.getAttribute("charts")),
         locale: this.getAttribute("locale") || undefined,
+        task: this.getAttribute("task") || undefined,
+        lock: this.getAttribute("lock") || undefined,
         onChange: ({ params }) => this.reflect(params),
       });
       this.handle = handle;
@@ -79,7 +81,7 @@ export function defineElement(mount) {
 
     attributeChangedCallback(name, old, raw) {
       if (!this.handle || this.reflecting || old === raw) return;
-      if (name === "charts" || name === "locale") {
+      if (name === "charts" || name === "locale" || name === "task" || name === "lock") {
         const state = this.handle.get();
         this.stop();
         for (const n of NAMES) this.reflectOne(n, state[n]);
@@ -89,6 +91,7 @@ export function defineElement(mount) {
       if (raw === null) return; // a removed attribute keeps the current value
       const r = readAttribute(name, raw);
       if (r.problem) this.handle[SHOW_PROBLEM](r.problem);
+      else if (this.handle.locked.includes(name)) this.reflectOne(name, this.handle.get()[name]); // fixed: the attribute follows the value
       else this.handle.set({ [name]: r.value });
     }
 

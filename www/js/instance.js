@@ -16,6 +16,7 @@ import { DEFAULTS, FLAGS, PARAM, launchParams } from "./params.js";
 import { Probe } from "./probe.js";
 import { liveSummary, updateDescriptions, updateReadouts, updateTable } from "./readouts.js";
 import { Surface } from "./surface.js";
+import { unlocked } from "./task.js";
 import { english, loadText } from "./text.js";
 import { ensureStylesheet, loadWasm, watchWasm } from "./wasm.js";
 import { wireLab, wireOnDemand, wireZoom } from "./when-used.js";
@@ -30,12 +31,15 @@ export const stateOf = (s) => ({
 export const SLOW_LOAD_MS = 4000;
 
 export class Instance {
-  constructor(element, { values, charts, onChange, locale }) {
+  constructor(element, { values, charts, onChange, locale, locked = [], task = null }) {
     this.scope = new Scope(element);
     this.root = element;
     this.text = null;
     this.charts = charts;
     this.onChange = onChange;
+    this.locked = locked; // parameters fixed by the teacher (task.js); the task may add its own
+    this.task = task;
+    this.quiet = Boolean(task); // no live summary of the launch: it may tell a task's answer (challenge.js decides)
     this.state = { ...DEFAULTS, ...values };
     this.lastGood = { ...this.state };
     this.result = null;
@@ -100,6 +104,7 @@ export class Instance {
     this.probe = new Probe(scope, text, widget, () => this.surface.schedule());
     this.exporter = once(() => import("./export.js").then(({ Exporter }) => new Exporter(scope, text, widget, () => this.lastGood,
       (title, why) => this.messages.alert("calc", { title, text: why, dismissible: true }))));
+    this.controls.locked = this.locked;
     this.controls.sync();
     this.controls.wire();
     wireOnDemand(this);
@@ -107,6 +112,7 @@ export class Instance {
     this.lazy = new LazyCharts(scope, this.canvases, widget);
     wireZoom(this, this.canvases.trajectory); // before the probe: a pan stops the probe reading
     this.probe.wire(this.canvases.trajectory);
+    if (this.task) import("./challenge.js").then((m) => m.openChallenge(this, this.task)).catch((e) => this.messages.alert("task", { title: text.t("task.not_started"), text: errorText(e, text), dismissible: true }));
     for (const p of this.pending.values()) this.showProblem(p);
     this.pending.clear();
     this.start();
@@ -215,6 +221,7 @@ export class Instance {
 
   /** Apply a set of valid values (from a preset, reset, set(), …) and redraw. */
   applyValues(values) {
+    values = unlocked(values, this.locked, this.state);
     if (!this.controls) {
       Object.assign(this.state, values); // not built yet: the first draw uses them
       for (const name of Object.keys(values)) this.pending.delete(name);
@@ -321,7 +328,7 @@ export class Instance {
     this.flight?.relaunch();
     this.showClock();
     updateTable(scope, text, this.widget);
-    this.messages.announce(() => this.result && liveSummary(text, this.result));
+    this.messages.announce(() => this.result && !this.quiet && liveSummary(text, this.result));
     this.root.dataset.state = "ready";
     this.notify({ params: { ...params }, result: r });
   }

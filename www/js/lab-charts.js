@@ -1,37 +1,10 @@
 // The fit drawn (js/lab-panel.js): the measured points on an overlay of the trajectory
 // chart, placed by the widget's own flight, and the residual chart of the fit beside
 // that of the drag-free fit, with its text alternative. Each takes the panel.
+import { frameMap } from "./frame-map.js";
 import { el, sig } from "./lab-markup.js";
 
 const RESIDUAL_HEIGHT = 180; // CSS px
-
-/** The chart's data-to-pixel map, read off Widget `w`'s own flight (flight_at): linear per axis; null if none. */
-function frameMap(w) {
-  if (!w) return null;
-  let end;
-  try {
-    end = w.flight_at(1e9);
-  } catch {
-    return null;
-  }
-  if (!end) return null;
-  const samples = [];
-  for (let i = 0; i <= 8; i++) {
-    const s = w.flight_at((end.t * i) / 8);
-    if (s) samples.push(s);
-  }
-  const axis = (c, k) => {
-    let best = null;
-    for (const a of samples) for (const b of samples) if (!best || Math.abs(a[c] - b[c]) > Math.abs(best[0][c] - best[1][c])) best = [a, b];
-    const [a, b] = best;
-    if (!(Math.abs(a[c] - b[c]) > 0)) return null;
-    const scale = (a.ball[k] - b.ball[k]) / (a[c] - b[c]);
-    return (v) => a.ball[k] + (v - a[c]) * scale;
-  };
-  const px = axis("x", 0);
-  const py = axis("y", 1);
-  return px && py ? { px, py, plot: end.plot } : null;
-}
 
 /** The measured points on an overlay of the trajectory chart, in its frame. */
 export function drawPoints(panel) {

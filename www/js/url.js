@@ -5,6 +5,7 @@ import { localeOf } from "./locale.js";
 import { LOCALES } from "./locales.js";
 
 const LOCALE_CODES = LOCALES.map((l) => l.code);
+import { TASK_KEYS, lockOf } from "./task.js";
 import { AIRS, BALL_NAMES, CHARTS, DEFAULTS, DRAG_FLAGS, FLAGS, PARAM, checkValue, launchParams, noAir, parseCharts, parseFlag, parseNumber } from "./params.js";
 
 const MAX_SHOWN = 60; // characters of an ignored parameter's name shown in the alert
@@ -18,9 +19,9 @@ export function urlLocale(search) {
   }
 }
 
-/** Read the query string: {values, charts, embed, locale, ignored: ["name: reason", …]}. */
+/** Read the query string: {values, charts, embed, locale, task, lock, origin, ignored: ["name: reason", …]}. */
 export function readUrl(search, text) {
-  const out = { values: {}, charts: null, embed: false, locale: null, ignored: [] };
+  const out = { values: {}, charts: null, embed: false, locale: null, task: null, lock: [], origin: null, ignored: [] };
   let params;
   try {
     params = new URLSearchParams(search);
@@ -64,6 +65,16 @@ export function readUrl(search, text) {
     } else if (name === "charts") {
       out.charts = parseCharts(raw);
       if (!out.charts) out.ignored.push(text.t("url.charts", { charts: CHARTS.join(", ") }));
+    } else if (TASK_KEYS.includes(name)) {
+      (out.task ||= {})[name] = raw; // js/challenge.js checks them
+    } else if (name === "lock") {
+      try {
+        out.lock = lockOf(raw);
+      } catch (e) {
+        out.ignored.push(text.t("url.unknown", { name: `lock=${shortName(e.value)}` }));
+      }
+    } else if (name === "origin") {
+      out.origin = raw; // where the score is posted (app.js)
     } else {
       out.ignored.push(text.t("url.unknown", { name: shortName(name) }));
     }
@@ -74,7 +85,7 @@ export function readUrl(search, text) {
 }
 
 /** Query string for a state (only known parameters, in a fixed order). */
-export function queryFor(values, { embed = false, charts = null, locale = null } = {}) {
+export function queryFor(values, { embed = false, charts = null, locale = null, task = null, lock = [], origin = null } = {}) {
   const q = new URLSearchParams();
   for (const [name, v] of Object.entries(launchParams(values))) q.set(name, String(v));
   // With no air the drag overlays are not drawn, so the URL does not ask for them.
@@ -82,6 +93,9 @@ export function queryFor(values, { embed = false, charts = null, locale = null }
   for (const name of FLAGS) if (values[name] && !off.includes(name)) q.set(name, "1");
   if (charts && charts.length < CHARTS.length) q.set("charts", charts.join(","));
   if (locale) q.set("locale", locale);
+  for (const [k, v] of Object.entries(task || {})) q.set(k, v);
+  if (lock.length) q.set("lock", lock.join(","));
+  if (origin) q.set("origin", origin);
   if (embed) q.set("embed", "1");
   return q.toString();
 }
