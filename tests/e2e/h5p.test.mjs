@@ -4,16 +4,14 @@
 // folder dist/h5p/: the charts are drawn and the content's parameters are applied.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { cpSync, mkdirSync, readFileSync, readdirSync, rmSync, writeFileSync } from "node:fs";
+import { readFileSync, readdirSync } from "node:fs";
 import { join, relative } from "node:path";
-import { fileURLToPath, pathToFileURL } from "node:url";
+import { pathToFileURL } from "node:url";
 import { crc32, inflateRawSync } from "node:zlib";
+import { DIST, LIBRARY, ROOT, play, playerIn } from "./h5p-player.mjs";
 import { canvasInfo, readout, useEnv, withPage } from "./lib.mjs";
 
 const env = useEnv();
-const ROOT = fileURLToPath(new URL("../../", import.meta.url));
-const DIST = join(ROOT, "dist");
-const LIBRARY = "H5P.ProjectileWidget-1.0";
 const { PARAMS, FLAGS, CHARTS } = await import(pathToFileURL(join(ROOT, "www/js/schema.js")).href);
 const { LOCALES } = await import(pathToFileURL(join(ROOT, "www/js/locales.js")).href);
 
@@ -118,7 +116,9 @@ test("the .h5p is a zip with h5p.json, the content and the library, every file w
 });
 
 test("semantics.json: the launch with the schema's ranges and defaults, the charts, the language", () => {
-  const [launch, charts, locale] = parse(`${LIBRARY}/semantics.json`);
+  const fields = parse(`${LIBRARY}/semantics.json`);
+  assert.deepEqual(fields.map((f) => f.name), ["launch", "task", "lock", "charts", "locale"]);
+  const [launch, charts, locale] = ["launch", "charts", "locale"].map((n) => fields.find((f) => f.name === n));
   assert.equal(launch.type, "group");
   assert.deepEqual(launch.fields.map((f) => f.name), [...PARAMS.map((p) => p.name), ...FLAGS]);
   for (const p of PARAMS) {
@@ -134,7 +134,7 @@ test("semantics.json: the launch with the schema's ranges and defaults, the char
   // The editor's translations repeat the same fields.
   const shape = (fields) => fields.map((f) => [f.name, f.type, f.fields && shape(f.fields)]);
   for (const name of Object.keys(entries).filter((n) => n.startsWith(`${LIBRARY}/language/`))) {
-    assert.deepEqual(shape(parse(name).semantics), shape([launch, charts, locale]), name);
+    assert.deepEqual(shape(parse(name).semantics), shape(fields), name);
   }
 
   // The shipped content fits its own semantics: the paper's Fig. 6 baseball at 30°.
@@ -157,41 +157,11 @@ test("dist/h5p/, the folder the player uses, holds exactly the zip's files", () 
 
 // ---- played by h5p-standalone ----------------------------------------------------------
 
-// The player's files and a page that runs it, copied under dist/ (the server serves only
-// dist/). No CSP: the player writes its iframe with inline scripts.
-const TEST = join(DIST, "h5p-test");
-const PLAYER = fileURLToPath(new URL("node_modules/h5p-standalone/dist/", import.meta.url));
-rmSync(TEST, { recursive: true, force: true });
-mkdirSync(TEST, { recursive: true });
-cpSync(PLAYER, join(TEST, "player"), { recursive: true });
-writeFileSync(join(TEST, "index.html"), `<!doctype html>
-<html lang="en"><head><meta charset="utf-8"><title>H5P player test</title><link rel="icon" href="data:,">
-<script src="player/main.bundle.js"></script></head>
-<body><div id="h5p"></div>
-<script>
-  const folder = new URLSearchParams(location.search).get("folder");
-  window.played = new H5PStandalone.H5P(document.getElementById("h5p"), {
-    h5pJsonPath: "./" + folder,
-    frameJs: "./player/frame.bundle.js",
-    frameCss: "./player/styles/h5p.css",
-  }).then(() => true, (e) => String(e));
-</script></body></html>
-`);
-
-/** Open the test page on the package in dist/h5p-test/FOLDER; the frame once drawn. */
-async function play(s, folder) {
-  const requests = [];
-  s.page.on("request", (r) => requests.push(new URL(r.url()).pathname));
-  await s.page.goto(new URL(`h5p-test/index.html?folder=${folder}`, env.baseUrl).href);
-  assert.equal(await s.page.waitForFunction(() => window.played).then((h) => h.jsonValue()), true);
-  const frame = await (await s.page.waitForSelector("iframe.h5p-iframe")).contentFrame();
-  await frame.waitForSelector('.h5p-projectile-widget .pw[data-state="ready"]', { timeout: 20000 });
-  return { frame, requests };
-}
+const copy = playerIn("h5p-test");
 
 test("h5p-standalone plays the package: drawn charts, the content's launch, no errors", () => withPage(env, {}, async (s) => {
-  cpSync(join(DIST, "h5p"), join(TEST, "package"), { recursive: true });
-  const { frame, requests } = await play(s, "package");
+  copy("package");
+  const { frame, requests } = await play(env, s, "h5p-test", "package");
   const charts = await canvasInfo(frame);
   assert.deepEqual(charts.map((c) => c.chart), CHARTS);
   for (const c of charts) assert.ok(c.width > 0 && c.colours > 1, `${c.chart} drawn: ${JSON.stringify(c)}`);
@@ -207,14 +177,13 @@ test("h5p-standalone plays the package: drawn charts, the content's launch, no e
 }));
 
 test("the editor's fields reach the widget: a chart subset, the flags, the language", () => withPage(env, {}, async (s) => {
-  cpSync(join(DIST, "h5p"), join(TEST, "variant"), { recursive: true });
   const content = {
     launch: { v0: 70, theta0: 30, k: 0.002, g: 9.81, h0: 0, vacuum: true, compare: false },
     charts: Object.fromEntries(CHARTS.map((c) => [c, c === "trajectory" || c === "sweep"])),
     locale: "de",
   };
-  writeFileSync(join(TEST, "variant/content/content.json"), JSON.stringify(content));
-  const { frame } = await play(s, "variant");
+  copy("variant", content);
+  const { frame } = await play(env, s, "h5p-test", "variant");
   assert.deepEqual((await canvasInfo(frame)).map((c) => c.chart), ["trajectory", "sweep"]);
   assert.equal(await frame.getAttribute(".pw", "lang"), "de");
   assert.equal(await frame.inputValue("input[type=text][name=v0]"), "70");
@@ -223,10 +192,9 @@ test("the editor's fields reach the widget: a chart subset, the flags, the langu
 }));
 
 test("content with out-of-range values falls back to the defaults, as the URL does, with a note naming them", () => withPage(env, {}, async (s) => {
-  cpSync(join(DIST, "h5p"), join(TEST, "ranges"), { recursive: true });
   const content = { launch: { v0: 5000, theta0: 30, k: 5, g: 9.81, h0: 0, constructor: 1 }, locale: "en" };
-  writeFileSync(join(TEST, "ranges/content/content.json"), JSON.stringify(content));
-  const { frame } = await play(s, "ranges");
+  copy("ranges", content);
+  const { frame } = await play(env, s, "h5p-test", "ranges");
   const note = await frame.textContent(".h5p-projectile-widget-note");
   assert.match(note, /^Some values of this content were ignored: v0: not between 1 and 300, using 120; k: not between 0\.00001 and 0\.1, using 0\.000625\. /);
   assert.equal(await frame.inputValue("input[type=text][name=v0]"), "120");

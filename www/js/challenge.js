@@ -64,6 +64,7 @@ class Challenge {
     Object.assign(this, { inst, t, settings, scope: inst.scope, text: inst.text });
     for (const n of FIXED[settings.task](settings)) if (!inst.locked.includes(n)) inst.locked.push(n);
     inst.controls.sync();
+    inst.quiet = settings.task !== "hit"; // the launch's summary would tell a prediction or the best angle
     this.launch = launchParams(inst.state); // the task's launch, as it starts
     if (settings.task === "hit") this.aim();
     this.build();
@@ -308,7 +309,8 @@ class Challenge {
     const miss = (v) => {
       let res;
       try {
-        res = this.solve({ ...this.launch, [key]: v, at: Array.from({ length: 60 }, (_, i) => (key === "theta0" ? v : this.launch.theta0) - i * 3) });
+        const top = key === "theta0" ? v : this.launch.theta0; // slope angles from the launch's down to -89°
+        res = this.solve({ ...this.launch, [key]: v, at: Array.from({ length: 80 }, (_, i) => top - ((top + 89) * i) / 79) });
       } catch {
         return Infinity;
       }

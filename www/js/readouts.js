@@ -16,7 +16,7 @@ export function invalid13(text, r) {
 export function updateReadouts(scope, text, r, k) {
   const f13 = invalid13(text, r);
   for (const el of scope.$$("[data-readout]")) {
-    if (el.closest("[data-lab]")) continue; // the lab's fit.* readouts (js/lab-panel.js)
+    if (el.closest("[data-lab], [data-task]")) continue; // the lab's fit.* readouts (js/lab-panel.js), the task's (js/challenge.js)
     const key = el.dataset.readout;
     const words = f13 !== undefined && key === "asymptote.formula13";
     if (key === "asymptote.formula13") el.classList.toggle("num", !words); // words wrap, numbers do not

@@ -28,7 +28,11 @@ const source = (rel) => import(pathToFileURL(join(root, rel)).href);
 const { PARAMS, FLAGS, CHARTS } = await source("www/js/schema.js");
 const { LOCALES } = await source("www/js/locales.js");
 const { plainText } = await source("www/js/text.js");
-const catalogs = Object.fromEntries(await Promise.all(LOCALES.map(async ({ code }) => [code, (await source(`www/i18n/${code}.js`)).default])));
+// Each language's words: the page's catalog and the challenge's (the task fields).
+const catalogs = Object.fromEntries(await Promise.all(LOCALES.map(async ({ code }) => [code, {
+  ...(await source(`www/i18n/${code}.js`)).default,
+  ...(await source(`www/i18n-task/${code}.js`)).default,
+}])));
 
 const MACHINE = "H5P.ProjectileWidget";
 const [MAJOR, MINOR] = [1, 0];
@@ -67,8 +71,39 @@ function semantics(code) {
     decimals: Math.max(2, places(p.default), places(p.step), places(p.page.min) + (p.log ? 2 : 0)),
   });
   const flag = (name) => ({ name, type: "boolean", label: t(`flag.${name}`), default: false });
+  // The task's fields: each shown only where it applies (H5P's showWhen widget, an editor
+  // dependency: H5PEditor.ShowWhen). Their names are the task settings of www/js/task.js.
+  const when = (field, equals) => ({ widget: "showWhen", showWhen: { rules: [{ field, equals }] } });
+  const both = (field, equals) => ({ widget: "showWhen", showWhen: { type: "and", rules: [{ field: "task", equals: "hit" }, { field, equals }] } });
+  const choice = (name, prefix, values, more = {}) => ({
+    name, type: "select", label: t(`editor.${name}`), default: values[0], options: values.map((v) => ({ value: v, label: t(`${prefix}.${v}`) })), ...more,
+  });
+  const whole = (name, min, max, dflt, more = {}) => ({ name, type: "number", label: t(`editor.${name}`), min, max, ...(dflt === undefined ? {} : { default: dflt }), ...more });
+  const metres = (name, min, dflt) => ({ name, type: "number", label: t(`editor.target.${name}`), min, max: 100000, default: dflt, decimals: 1 });
+  const band = (n) => ({ name: `band${n}`, type: "number", label: t(`editor.band${n}`), min: 0.01, max: 100, decimals: 2, optional: true });
+  const task = {
+    name: "task", type: "group", label: t("editor.task"), importance: "high", expanded: true, fields: [
+      { name: "task", type: "select", label: t("editor.task"), description: t("editor.task.description"), default: "none",
+        options: ["none", "hit", "predict", "best-angle"].map((v) => ({ value: v, label: t(v === "none" ? "editor.task.none" : `task.${v}.title`) })) },
+      choice("given", "editor.given", ["v0", "theta0"], when("task", "hit")),
+      choice("quantity", "editor.quantity", ["range", "apex", "time"], when("task", "predict")),
+      { name: "random", type: "boolean", label: t("editor.random"), description: t("editor.random.description"), default: true, ...when("task", "hit") },
+      whole("seed", 0, 4294967295, 1, both("random", true)),
+      { name: "target", type: "group", label: t("editor.target"), expanded: true, ...both("random", false), fields: [metres("x", 0.1, 100), metres("y", -100000, 0), metres("r", 0.1, 4)] },
+      // Left empty, the task's own default (challenge-score.js: 3 tries, 1 star; 1 try to
+      // predict; 3 stars for the best angle).
+      whole("tries", 1, 20, undefined, { optional: true, description: t("editor.tries.description"), ...when("task", ["hit", "predict", "best-angle"]) }),
+      whole("pass", 1, 3, undefined, { optional: true, description: t("editor.pass.description"), ...when("task", ["hit", "predict", "best-angle"]) }),
+      { name: "bands", type: "group", label: t("editor.bands"), description: t("editor.bands.description"), ...when("task", ["predict", "best-angle"]),
+        fields: [band(3), band(2), band(1)] },
+    ],
+  };
+  const lock = { name: "lock", type: "group", label: t("editor.lock"), description: t("editor.lock.description"), importance: "low",
+    fields: PARAMS.map((p) => ({ name: p.name, type: "boolean", label: `${t(`param.${p.name}.label`)}, ${t(`unit.${p.unit}`)}`, default: false })) };
   return [
     { name: "launch", type: "group", label: t("controls.heading"), importance: "high", expanded: true, fields: [...PARAMS.map(param), ...FLAGS.map(flag)] },
+    task,
+    lock,
     { name: "charts", type: "group", label: t("charts.aria"), importance: "medium", expanded: true,
       fields: CHARTS.map((c) => ({ name: c, type: "boolean", label: t(`chart.${c}.title`), default: true })) },
     { name: "locale", type: "select", label: t("locale.label"), importance: "low", default: "en",
@@ -111,6 +146,9 @@ const files = [
     license: "MIT",
     embedTypes: ["iframe"],
     coreApi: { majorVersion: 1, minorVersion: 19 },
+    // The editor's showWhen widget (the task's fields); every H5P host that has Course
+    // Presentation or Interactive Video has it installed.
+    editorDependencies: [{ machineName: "H5PEditor.ShowWhen", majorVersion: 1, minorVersion: 0 }],
     preloadedJs: [{ path: "projectile-widget-h5p.js" }],
     preloadedCss: [{ path: "projectile-widget-h5p.css" }],
   })],

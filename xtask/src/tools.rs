@@ -171,7 +171,7 @@ fn npm_tool(rel: &str) -> Option<std::path::PathBuf> {
 }
 
 /// The packages `ensure_node_modules` checks for: the browser driver and the H5P player.
-const E2E_PACKAGES: &[&str] = &["playwright-core", "h5p-standalone", "axe-core"];
+const E2E_PACKAGES: &[&str] = &["playwright-core", "h5p-standalone", "axe-core", "ajv"];
 
 /// Runs `npm install --ignore-scripts` in `dir` unless every one of `E2E_PACKAGES` is in
 /// its `node_modules`. No install script is needed, and h5p-standalone's preinstall

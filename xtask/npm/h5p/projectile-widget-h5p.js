@@ -46,7 +46,40 @@
     options.charts = charts.length ? charts : mod.CHARTS.slice();
     var locale = own(params, "locale");
     if (typeof locale === "string" && locale) options.locale = locale;
+    var task = taskOf(own(params, "task"));
+    if (task) options.task = task;
+    var lock = own(params, "lock") || {};
+    options.lock = mod.PARAM_NAMES.filter(function (name) {
+      return own(lock, name) === true;
+    });
     return options;
+  }
+
+  /** mount()'s task settings (docs/challenges.md) from the editor's task group, or null for none. */
+  function taskOf(group) {
+    var kind = own(group, "task");
+    if (["hit", "predict", "best-angle"].indexOf(kind) < 0) return null;
+    var task = { task: kind };
+    ["given", "quantity", "tries", "pass"].forEach(function (name) {
+      var v = own(group, name);
+      if (typeof v === "string" || typeof v === "number") task[name] = v;
+    });
+    if (kind === "hit") {
+      var target = own(group, "target") || {};
+      if (own(group, "random") === false) task.target = [own(target, "x"), own(target, "y"), own(target, "r")].join(",");
+      else if (typeof own(group, "seed") === "number") task.seed = own(group, "seed");
+    } else {
+      var bands = own(group, "bands") || {};
+      var limits = [own(bands, "band3"), own(bands, "band2"), own(bands, "band1")];
+      // all three, or the task's own (2, 5, 10 % to predict; 0.5, 1, 2° for the best angle)
+      if (limits.every(function (b) { return typeof b === "number"; })) task.bands = limits.join(",");
+    }
+    return task;
+  }
+
+  /** "PT12.34S": milliseconds as an xAPI (ISO 8601) duration. */
+  function isoDuration(ms) {
+    return "PT" + Math.max(0, Math.round(ms / 10) / 100) + "S";
   }
 
   /**
@@ -86,11 +119,70 @@
     this.handle = null;
     this.observer = null;
     this.attached = 0;
+    this.answer = null; // the last "projectile-score" of the task: its score, duration, response
+    this.root = null;
+    var self = this;
+    // triggerXAPIScored() sets the score; the statement's duration, response and kind of
+    // interaction are added here, before H5P hands it on (to the LMS).
+    if (typeof this.on === "function") {
+      this.on("xAPI", function (event) {
+        if (!self.answer || !event.getVerb || event.getVerb() !== "answered") return;
+        self.describe(event);
+      });
+    }
   }
   if (H5P.EventDispatcher) {
     ProjectileWidget.prototype = Object.create(H5P.EventDispatcher.prototype);
     ProjectileWidget.prototype.constructor = ProjectileWidget;
   }
+
+  /** An "answered" statement's result and object completed from the last answer. */
+  ProjectileWidget.prototype.describe = function (event) {
+    var statement = event.data.statement;
+    statement.result = statement.result || {};
+    statement.result.duration = isoDuration(this.answer.duration);
+    statement.result.response = this.answer.response;
+    var object = statement.object || (statement.object = {});
+    var definition = object.definition || (object.definition = {});
+    definition.interactionType = "other";
+    definition.type = "http://adlnet.gov/expapi/activities/cmi.interaction";
+    return event;
+  };
+
+  // H5P's question contract (what Question Set, Course Presentation and the LMS's report ask).
+  ProjectileWidget.prototype.getScore = function () {
+    return this.answer ? this.answer.score : 0;
+  };
+  ProjectileWidget.prototype.getMaxScore = function () {
+    return this.answer ? this.answer.maxScore : 3;
+  };
+  ProjectileWidget.prototype.getAnswerGiven = function () {
+    return Boolean(this.answer);
+  };
+  /** The task's own solution, in its panel. */
+  ProjectileWidget.prototype.showSolutions = function () {
+    if (this.root) this.root.dispatchEvent(new CustomEvent("projectile-task", { detail: "solution" }));
+  };
+  /** Every try again, nothing answered. */
+  ProjectileWidget.prototype.resetTask = function () {
+    this.answer = null;
+    if (this.root) this.root.dispatchEvent(new CustomEvent("projectile-task", { detail: "reset" }));
+  };
+  /** The last answer as an xAPI statement (for a Question Set's report). */
+  ProjectileWidget.prototype.getXAPIData = function () {
+    var event = this.createXAPIEventTemplate("answered");
+    if (this.answer) {
+      event.setScoredResult(this.answer.score, this.answer.maxScore, this, this.answer.completed, this.answer.success);
+      this.describe(event);
+    }
+    return { statement: event.data.statement };
+  };
+
+  /** An answer of the task: kept for the contract above, and sent as xAPI "answered". */
+  ProjectileWidget.prototype.scored = function (detail) {
+    this.answer = detail;
+    if (typeof this.triggerXAPIScored === "function") this.triggerXAPIScored(detail.score, detail.maxScore, "answered", detail.completed, detail.success);
+  };
 
   /** H5P's runnable API: draw the widget into $container (a jQuery object). */
   ProjectileWidget.prototype.attach = function ($container) {
@@ -101,6 +193,10 @@
     container.classList.add("h5p-projectile-widget");
     var el = document.createElement("div");
     container.replaceChildren(el);
+    self.root = el;
+    el.addEventListener("projectile-score", function (ev) {
+      self.scored(ev.detail);
+    });
     var resize = function () {
       if (typeof self.trigger === "function") self.trigger("resize"); // iframe embeds: refit the frame
     };
