@@ -113,7 +113,8 @@ test("the same seed gives the same target, another seed another; the target is a
 test("predict the range: the results and the chart are hidden until checked; 1 % off gets 3 stars against solve()'s exact range", () => withPage(env, { path: "?task=predict&quantity=range&v0=40&theta0=30&k=0.000625" }, async ({ page }) => {
   await page.waitForSelector('[data-task="predict"]');
   assert.equal(await page.isVisible(".pw .results"), false);
-  assert.equal(await page.evaluate(() => getComputedStyle(document.querySelector('[data-figure="trajectory"] .canvas-frame')).visibility), "hidden");
+  assert.equal(await page.isVisible('[data-figure="trajectory"]'), false, "the chart, its flight and clock hidden");
+  assert.equal(await page.isVisible('[data-tools="trajectory"]'), false, "the probe and the chart's description hidden");
   assert.equal(await page.textContent("[data-live]"), "", "no summary of the launch in the live region");
   const exact = await page.evaluate(async () => (await (await import("/widget.js")).solve({ v0: 40, theta0: 30, k: 0.000625 })).impact.exact.x);
   await recordScores(page);

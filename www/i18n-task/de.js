@@ -11,6 +11,7 @@ export default {
   "task.predict.time": "Vor dem Wurf: Wie lange fliegt der Ball? Gib die Flugzeit ein und prüfe. Der Wurf: {launch}.",
   "task.best-angle.text": "Finde den Abwurfwinkel θ0, mit dem der Ball in dieser Luft am weitesten fliegt, und prüfe. Der Wurf: {launch}.",
   "task.launch_text": "V0 = {v0} m/s, θ0 = {theta0}°, k = {k} s²/m², g = {g} m/s², h0 = {h0} m",
+  "task.world_text": "V0 = {v0} m/s, k = {k} s²/m², g = {g} m/s², h0 = {h0} m",
   "task.answer.range": "Deine Wurfweite x, in {unit}",
   "task.answer.apex": "Deine Gipfelhöhe, in {unit}",
   "task.answer.time": "Deine Flugzeit, in {unit}",

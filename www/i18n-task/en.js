@@ -11,6 +11,7 @@ export default {
   "task.predict.time": "Before the launch: how long does the ball fly? Type the time of flight, and check. The launch: {launch}.",
   "task.best-angle.text": "Find the launch angle θ0 that throws the ball farthest with this air, then check. The launch: {launch}.",
   "task.launch_text": "V0 = {v0} m/s, θ0 = {theta0}°, k = {k} s²/m², g = {g} m/s², h0 = {h0} m",
+  "task.world_text": "V0 = {v0} m/s, k = {k} s²/m², g = {g} m/s², h0 = {h0} m",
   "task.answer.range": "Your range x, in {unit}",
   "task.answer.apex": "Your apex height, in {unit}",
   "task.answer.time": "Your time of flight, in {unit}",

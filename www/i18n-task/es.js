@@ -11,6 +11,7 @@ export default {
   "task.predict.time": "Antes del lanzamiento: ¿cuánto tiempo vuela la pelota? Escribe el tiempo de vuelo y comprueba. El lanzamiento: {launch}.",
   "task.best-angle.text": "Encuentra el ángulo de lanzamiento θ0 que lanza la pelota más lejos con este aire y comprueba. El lanzamiento: {launch}.",
   "task.launch_text": "V0 = {v0} m/s, θ0 = {theta0}°, k = {k} s²/m², g = {g} m/s², h0 = {h0} m",
+  "task.world_text": "V0 = {v0} m/s, k = {k} s²/m², g = {g} m/s², h0 = {h0} m",
   "task.answer.range": "Tu alcance x, en {unit}",
   "task.answer.apex": "Tu altura del vértice, en {unit}",
   "task.answer.time": "Tu tiempo de vuelo, en {unit}",

@@ -11,6 +11,7 @@ export default {
   "task.predict.time": "Avant le lancer : combien de temps la balle vole-t-elle ? Tapez la durée du vol, et vérifiez. Le lancer : {launch}.",
   "task.best-angle.text": "Trouvez l’angle de lancer θ0 qui envoie la balle le plus loin dans cet air, puis vérifiez. Le lancer : {launch}.",
   "task.launch_text": "V0 = {v0} m/s, θ0 = {theta0}°, k = {k} s²/m², g = {g} m/s², h0 = {h0} m",
+  "task.world_text": "V0 = {v0} m/s, k = {k} s²/m², g = {g} m/s², h0 = {h0} m",
   "task.answer.range": "Votre portée x, en {unit}",
   "task.answer.apex": "Votre hauteur du sommet, en {unit}",
   "task.answer.time": "Votre durée du vol, en {unit}",

@@ -11,6 +11,7 @@ export default {
   "task.predict.time": "До броска: сколько времени летит мяч? Введи время полёта и проверь. Бросок: {launch}.",
   "task.best-angle.text": "Найди угол броска θ0, при котором мяч в этом воздухе летит дальше всего, и проверь. Бросок: {launch}.",
   "task.launch_text": "V0 = {v0} м/с, θ0 = {theta0}°, k = {k} с²/м², g = {g} м/с², h0 = {h0} м",
+  "task.world_text": "V0 = {v0} м/с, k = {k} с²/м², g = {g} м/с², h0 = {h0} м",
   "task.answer.range": "Твоя дальность x, {unit}",
   "task.answer.apex": "Твоя высота вершины, {unit}",
   "task.answer.time": "Твоё время полёта, {unit}",

@@ -32,7 +32,7 @@ const CSS = `.pw .task{border:2px solid currentColor;border-radius:6px;padding:.
 .pw .task-result{font-weight:600}
 .pw [data-param][data-locked] input[type=text]{border-style:dashed}
 .pw[data-task-hide] .content{display:none}
-.pw[data-task-hide=predict] [data-figure=trajectory] .canvas-frame,.pw[data-task-hide=predict] [data-desc=trajectory],.pw[data-task-hide=predict] .chart-tools{visibility:hidden}`;
+.pw[data-task-hide=predict] [data-figure=trajectory],.pw[data-task-hide=predict] .chart-tools{display:none}`;
 
 /** Parameters a task fixes itself: the world, ball and air always, and all but what the student finds. */
 const FIXED = {
@@ -139,7 +139,8 @@ class Challenge {
   statementText() {
     const { t, settings: s, text } = this;
     const n = (x) => text.num(fmtPlain(x));
-    const launch = t("task.launch_text", Object.fromEntries(PARAM_NAMES.map((p) => [p, n(this.launch[p] ?? 0)])));
+    // The launch as given; without θ0 where the student finds the angle.
+    const launch = t(s.task === "best-angle" ? "task.world_text" : "task.launch_text", Object.fromEntries(PARAM_NAMES.map((p) => [p, n(this.launch[p] ?? 0)])));
     if (s.task === "hit") {
       const { x, y, r } = this.target;
       return t(`task.hit.${s.given}`, { x: n(x), y: n(y), r: n(r), v0: n(this.launch.v0), theta0: n(this.launch.theta0), tries: s.tries });
