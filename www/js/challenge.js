@@ -383,7 +383,8 @@ class Challenge {
     }
     ctx.font = `${13 * s}px sans-serif`;
     ctx.fillStyle = ctx.strokeStyle;
-    ctx.fillText(this.t("task.target.key"), cx + 6 * s, cy - Math.abs(map.py(y + r) - cy) - 6 * s);
+    ctx.textBaseline = "top"; // below the rings, where the chart's own labels are not
+    ctx.fillText(this.t("task.target.key"), cx + 6 * s, cy + Math.abs(map.py(y - r) - cy) + 4 * s);
     ctx.restore();
   }
 }
