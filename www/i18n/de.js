@@ -279,5 +279,7 @@ export default {
   "zoom.help": "Strg + Mausrad oder Zwei-Finger-Geste zum Zoomen, Ziehen zum Verschieben; auf diesen Schaltflächen + − 0 und die Pfeiltasten",
   "action.zoom-in": "Vergrößern",
   "action.zoom-out": "Verkleinern",
-  "action.zoom-reset": "Zoom zurücksetzen"
+  "action.zoom-reset": "Zoom zurücksetzen",
+  "lock.fixed": "von der Aufgabe festgelegt",
+  "task.not_started": "Die Aufgabe konnte nicht starten"
 };

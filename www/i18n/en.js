@@ -280,5 +280,7 @@ export default {
   "zoom.help": "Ctrl + wheel or pinch to zoom, drag to pan; on these buttons + − 0 and the arrow keys",
   "action.zoom-in": "Zoom in",
   "action.zoom-out": "Zoom out",
-  "action.zoom-reset": "Reset zoom"
+  "action.zoom-reset": "Reset zoom",
+  "lock.fixed": "fixed by the task",
+  "task.not_started": "The task could not start"
 };

@@ -279,5 +279,7 @@ export default {
   "zoom.help": "Ctrl + rueda o pellizco para ampliar, arrastrar para desplazar; en estos botones + − 0 y las flechas",
   "action.zoom-in": "Acercar",
   "action.zoom-out": "Alejar",
-  "action.zoom-reset": "Restablecer zoom"
+  "action.zoom-reset": "Restablecer zoom",
+  "lock.fixed": "fijado por la tarea",
+  "task.not_started": "No se pudo iniciar la tarea"
 };

@@ -280,5 +280,7 @@ export default {
   "zoom.help": "Ctrl + molette ou pincement pour zoomer, glisser pour déplacer ; sur ces boutons + − 0 et les flèches",
   "action.zoom-in": "Zoom avant",
   "action.zoom-out": "Zoom arrière",
-  "action.zoom-reset": "Réinitialiser le zoom"
+  "action.zoom-reset": "Réinitialiser le zoom",
+  "lock.fixed": "fixé par l’exercice",
+  "task.not_started": "L’exercice n’a pas pu démarrer"
 };

@@ -279,5 +279,7 @@ export default {
   "zoom.help": "Ctrl + колесо или щипок — масштаб, перетаскивание — сдвиг; на этих кнопках + − 0 и стрелки",
   "action.zoom-in": "Приблизить",
   "action.zoom-out": "Отдалить",
-  "action.zoom-reset": "Сбросить масштаб"
+  "action.zoom-reset": "Сбросить масштаб",
+  "lock.fixed": "задано условием задачи",
+  "task.not_started": "Не удалось запустить задачу"
 };
