@@ -13,11 +13,14 @@ const overlayInk = (page) => page.$eval('canvas[data-overlay="trajectory"]', (c)
   return n;
 });
 
-test("play runs the clock in real time and draws the ball on the overlay only; pause stops it", () => withPage(env, { context: { reducedMotion: "reduce" }, path: "" }, async ({ page }) => {
+test("play (the animation asked for under reduced motion) runs the clock in real time and draws the ball on the overlay only; pause stops it", () => withPage(env, { context: { reducedMotion: "reduce" }, path: "" }, async ({ page }) => {
   await page.waitForTimeout(400);
   assert.equal(await clock(page), 0, "nothing starts by itself");
   assert.equal(await overlayInk(page), 0);
   const chart = (await canvasHashes(page)).trajectory;
+  // Under reduced motion the user asks for the animation (motion.test.mjs: without it, no motion).
+  await page.click('[data-action="animate"]');
+  await page.waitForSelector('[data-action="animate"][aria-pressed="true"]', { timeout: 5000 });
   await page.click('[data-action="play"]');
   // The first press loads the flight's code (js/demand.js), then plays.
   await page.waitForSelector('[data-action="play"][aria-pressed="true"]', { timeout: 5000 });

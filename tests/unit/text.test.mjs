@@ -7,6 +7,7 @@ import { join } from "node:path";
 import { fileURLToPath } from "node:url";
 import en from "../../www/i18n/en.js";
 import labEn from "../../www/i18n-lab/en.js";
+import audioEn from "../../www/i18n-audio/en.js";
 import { CHARTS, FLAGS, PARAMS, PLANETS, PROJECTILES } from "../../www/js/schema.js";
 import { escapeHtml, makeText, mathHtml, placeholders, plainText } from "../../www/js/text.js";
 
@@ -24,13 +25,15 @@ test("every literal key the page's modules use is in the English catalog", () =>
     for (const m of readFileSync(file, "utf8").matchAll(/\b(?:t|html|has)\(\s*"([\w.\-/^]+)"/g)) used.add(m[1]);
   }
   assert.ok(used.size > 80, `found ${used.size} keys`);
-  // The lab's words (lab.*) are in its own catalog, loaded with it (www/i18n-lab/).
-  const missing = [...used].filter((k) => !(k in en) && !(k.startsWith("lab.") && k in labEn));
+  // The lab's words (lab.*) are in its own catalog, loaded with it (www/i18n-lab/), and the
+  // audio trace's, spoken results' and keys dialog's in theirs (www/i18n-audio/).
+  const missing = [...used].filter((k) => !(k in en) && !(k.startsWith("lab.") && k in labEn) && !(k in audioEn));
   assert.deepEqual(missing, []);
 });
 
-test("the lab's catalogs (www/i18n-lab/) have English's keys and placeholders, in every language of www/i18n", async () => {
-  const LAB = join(ROOT, "www/i18n-lab");
+for (const [dir, feature] of [["www/i18n-lab", labEn], ["www/i18n-audio", audioEn]]) test(`the catalogs of ${dir} have English's keys and placeholders, in every language of www/i18n`, async () => {
+  const labEn = feature;
+  const LAB = join(ROOT, dir);
   const codes = readdirSync(I18N).filter((f) => f.endsWith(".js")).sort();
   assert.deepEqual(readdirSync(LAB).filter((f) => f.endsWith(".js")).sort(), codes);
   for (const file of codes) {

@@ -4,7 +4,9 @@
 // a wasm lookup and a few canvas calls, never a redraw of the chart; the sliders stay
 // free while it runs. Everything is clipped to the chart's plotting area (`plot` of
 // flight_at), in a colour of its own (widget.css: the overlay's `color` and --pw-ball).
-// Nothing starts by itself (prefers-reduced-motion or not).
+// Nothing starts by itself. Under prefers-reduced-motion: reduce, Play shows the end state
+// at once (every timing dot, the ball at the impact, the clock at T) and nothing moves,
+// unless the user presses "Animate anyway" (data-action="animate", shown only then).
 import { fmtAngle } from "./format.js";
 
 const STEP = 0.1; // s: the single step, and the small timing dots
@@ -33,6 +35,11 @@ export class Flight {
       this.slow = !this.slow;
       ev.currentTarget.setAttribute("aria-pressed", String(this.slow));
     });
+    this.animate = false;
+    scope.$('[data-action="animate"]')?.addEventListener("click", (ev) => {
+      this.animate = !this.animate;
+      ev.currentTarget.setAttribute("aria-pressed", String(this.animate));
+    });
     scope.$('[data-action="step"]').addEventListener("click", () => {
       this.pause();
       this.t = Math.min(this.t + STEP, this.end());
@@ -42,6 +49,11 @@ export class Flight {
   }
 
   play() {
+    if (!this.animate && matchMedia("(prefers-reduced-motion: reduce)").matches) {
+      this.t = this.end(); // the whole flight at once, no motion
+      this.draw();
+      return;
+    }
     if (this.t >= this.end()) this.t = 0; // at the end: play again from the launch
     this.playing = true;
     this.last = performance.now();

@@ -18,7 +18,7 @@ import { liveSummary, updateDescriptions, updateReadouts, updateTable } from "./
 import { Surface } from "./surface.js";
 import { english, loadText } from "./text.js";
 import { ensureStylesheet, loadWasm, watchWasm } from "./wasm.js";
-import { wireLab, wireOnDemand, wireZoom } from "./when-used.js";
+import { wireAudio, wireLab, wireOnDemand, wireZoom } from "./when-used.js";
 
 /** The parameters and flags of a state, as get() returns them (and set() takes back). */
 export const stateOf = (s) => ({
@@ -104,6 +104,7 @@ export class Instance {
     this.controls.wire();
     wireOnDemand(this);
     wireLab(this);
+    wireAudio(this);
     this.lazy = new LazyCharts(scope, this.canvases, widget);
     wireZoom(this, this.canvases.trajectory); // before the probe: a pan stops the probe reading
     this.probe.wire(this.canvases.trajectory);

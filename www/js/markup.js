@@ -107,6 +107,9 @@ function flightMarkup(text) {
           <button type="button" class="small" data-action="play" aria-pressed="false">${text.html("action.play")}</button>
           <button type="button" class="small" data-action="slow" aria-pressed="false">${text.html("action.slow")}</button>
           <button type="button" class="small" data-action="step">${text.html("action.step")}</button>
+          <button type="button" class="small motion" data-action="animate" aria-pressed="false">${text.html("action.animate")}</button>
+          <button type="button" class="small" data-action="audio" aria-expanded="false">${text.html("action.audio")}</button>
+          <button type="button" class="small" data-action="shortcuts" aria-haspopup="dialog">${text.html("action.shortcuts")}</button>
           <span class="clock">${text.html("flight.clock")} <output data-readout="clock">0.00</output> s</span>
         </div>`;
 }

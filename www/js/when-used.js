@@ -1,5 +1,5 @@
 // What a widget (js/instance.js) wires at build but loads on first use: the zoom, the
-// flight in motion, the kept flights, presentation and the lab. Each sets its field of the
+// flight in motion, the kept flights, presentation, the lab and the audio trace. Each sets its field of the
 // instance (`zoom`, `flight`, `kept`, `presentation`) once its module is there, null until
 // then; the press that asked for it is replayed (demand.js).
 import { once, onFirstUse } from "./demand.js";
@@ -63,7 +63,7 @@ export function wireOnDemand(inst) {
   const widget = () => inst.widget;
   const buttons = (...actions) => actions.map((a) => scope.$(`[data-action="${a}"]`));
   inst.flight = null;
-  onFirstUse(scope, buttons("play", "slow", "step"), () => Boolean(inst.flight), once(() => import("./flight.js").then(({ Flight }) => {
+  onFirstUse(scope, buttons("play", "slow", "step", "animate"), () => Boolean(inst.flight), once(() => import("./flight.js").then(({ Flight }) => {
     if (inst.flight || scope.destroyed) return;
     inst.flight = new Flight(scope, text, widget, () =>
       getPath(inst.result, "impact.numeric.t") || getPath(inst.result, "vacuum.impact.t") || 0);
@@ -99,4 +99,29 @@ export function wireLab(inst) {
   const lab = scope.$('[data-action="lab"]');
   lab?.addEventListener("click", () => import("./lab-panel.js").then((m) => m.openLab(inst, lab, validateParams)).catch((e) =>
     inst.messages.alert("calc", { title: text.t("action.lab"), text: errorText(e, text), dismissible: true })));
+}
+
+/**
+ * The audio trace, spoken results and the keys dialog (audio-panel.js): loaded by their
+ * buttons, by `?` (the keys) and Alt+Shift+A (the trace) anywhere in the widget but a text
+ * field, or at once where spoken results were left on (speech.js's localStorage key).
+ */
+export function wireAudio(inst) {
+  const { scope, root } = inst;
+  const run = (name, arg) => import("./audio-panel.js").then((m) => m[name](inst, arg)).catch(() => {});
+  const audio = scope.$('[data-action="audio"]');
+  audio?.addEventListener("click", () => run("toggleAudio", audio));
+  scope.$('[data-action="shortcuts"]')?.addEventListener("click", (ev) => run("showKeys", ev.currentTarget));
+  scope.listen(root, "keydown", (ev) => {
+    const typing = ev.target.type === "text" || /^(TEXTAREA|SELECT)$/.test(ev.target.tagName) || ev.target.closest("dialog");
+    if (ev.key === "?" && !typing && !ev.ctrlKey && !ev.altKey) run("showKeys", ev.target);
+    else if (ev.code === "KeyA" && ev.altKey && ev.shiftKey && !ev.ctrlKey) run("focusAudio");
+    else return;
+    ev.preventDefault();
+  });
+  try {
+    if (localStorage.getItem("projectile-widget.speech")) run("startSpeech");
+  } catch {
+    // no storage: spoken results start off
+  }
 }
