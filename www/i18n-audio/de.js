@@ -26,7 +26,6 @@ export default {
   "audio.volume.now": "Lautstärke {v} %.",
   "audio.speed.now": "Tempo ×{s}.",
   "audio.no_audio": "Dieser Browser hat kein Web Audio: Die Punkte und ihre Werte funktionieren weiter, ohne Klang.",
-  "audio.shortcuts": "Tastenkürzel",
   "speech.legend": "Gesprochene Ergebnisse",
   "speech.on": "Ergebnisse vorlesen",
   "speech.level": "Ausführlichkeit",

@@ -26,7 +26,6 @@ export default {
   "audio.volume.now": "Volume {v} %.",
   "audio.speed.now": "Speed ×{s}.",
   "audio.no_audio": "This browser has no Web Audio: the points and their readings still work, without sound.",
-  "audio.shortcuts": "Keyboard shortcuts",
   "speech.legend": "Spoken results",
   "speech.on": "Speak the results aloud",
   "speech.level": "Detail",

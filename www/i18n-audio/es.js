@@ -26,7 +26,6 @@ export default {
   "audio.volume.now": "Volumen {v} %.",
   "audio.speed.now": "Velocidad ×{s}.",
   "audio.no_audio": "Este navegador no tiene Web Audio: los puntos y sus lecturas siguen funcionando, sin sonido.",
-  "audio.shortcuts": "Atajos de teclado",
   "speech.legend": "Resultados hablados",
   "speech.on": "Leer los resultados en voz alta",
   "speech.level": "Detalle",

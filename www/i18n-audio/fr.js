@@ -26,7 +26,6 @@ export default {
   "audio.volume.now": "Volume {v} %.",
   "audio.speed.now": "Vitesse ×{s}.",
   "audio.no_audio": "Ce navigateur n'a pas Web Audio : les points et leurs lectures fonctionnent toujours, sans son.",
-  "audio.shortcuts": "Raccourcis clavier",
   "speech.legend": "Résultats parlés",
   "speech.on": "Lire les résultats à voix haute",
   "speech.level": "Détail",

@@ -26,7 +26,6 @@ export default {
   "audio.volume.now": "Громкость {v} %.",
   "audio.speed.now": "Скорость ×{s}.",
   "audio.no_audio": "В этом браузере нет Web Audio: точки и их значения работают и без звука.",
-  "audio.shortcuts": "Сочетания клавиш",
   "speech.legend": "Озвучивание результатов",
   "speech.on": "Читать результаты вслух",
   "speech.level": "Подробность",

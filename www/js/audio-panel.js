@@ -22,13 +22,16 @@ const MARKS = ["apex", "level", "impact"];
 
 const CSS = `.pw .audio{border:1px solid var(--pw-border);border-radius:6px;padding:.75rem;margin:.5rem 0}
 .pw .audio h3{margin:0 0 .25rem}
-.pw .audio label{margin-right:.5rem}
-.pw .audio select,.pw .audio input[type=range]{margin-right:1rem;max-width:100%}
+.pw .audio .audio-settings{display:flex;flex-wrap:wrap;gap:.5rem 1.25rem;margin:.5rem 0}
+.pw .audio .audio-settings>span,.pw .audio fieldset>span{display:inline-flex;flex-wrap:wrap;align-items:center;gap:.4rem;max-width:100%;min-width:0}
+.pw .audio select{font:inherit;max-width:100%}
+.pw .audio .audio-settings input[type=range]{width:8rem}
 .pw .audio .audio-point{display:block;width:100%}
-.pw .audio ul{padding-left:1.2rem;margin:.25rem 0}
-.pw .audio li{margin:.2rem 0}
-.pw .audio fieldset{border:0;padding:0;margin:.5rem 0 0}
-.pw .audio legend{font-weight:600;padding:0}`;
+.pw .audio h4{margin:.75rem 0 .25rem}
+.pw .audio ul{list-style:none;padding:0;margin:0;display:flex;flex-direction:column;align-items:flex-start;gap:.3rem}
+.pw .audio [data-audio-mark]{text-align:left;border-radius:6px}
+.pw .audio fieldset{border:0;padding:0;margin:.75rem 0 0;display:flex;flex-wrap:wrap;align-items:center;gap:.4rem 1.25rem}
+.pw .audio legend{font-weight:600;padding:0;margin-bottom:.25rem}`;
 
 const panels = new WeakMap(); // by Instance
 const byRoot = new WeakMap(); // the same panels, by the widget's element
@@ -110,8 +113,7 @@ class AudioPanel {
     root.append(el("h3", { id: id("h"), tabindex: "-1" }, t("audio.title")), el("p", { class: "hint", id: id("intro") }, t("audio.intro")));
     const row = el("div", { class: "button-row" });
     this.play = el("button", { type: "button", class: "small", "data-action": "audio-play", "aria-pressed": "false" }, t("audio.play"));
-    const keys = el("button", { type: "button", class: "small", "data-action": "audio-keys", "aria-haspopup": "dialog" }, t("audio.shortcuts"));
-    row.append(this.play, keys);
+    row.append(this.play);
     const select = (name, label, options) => {
       const s = el("select", { id: id(name), "data-audio-setting": name });
       for (const [value, words] of options) s.append(el("option", { value }, words));
@@ -126,7 +128,7 @@ class AudioPanel {
     const volumeWrap = el("span");
     volumeWrap.append(el("label", { for: id("volume") }, t("audio.volume")), volume);
     Object.assign(this, { sourceSelect: source, axisSelect: axis, speedSelect: speed, volumeInput: volume });
-    const settings = el("div", { class: "button-row" });
+    const settings = el("div", { class: "audio-settings" });
     settings.append(sourceWrap, axisWrap, speedWrap, volumeWrap);
     this.slider = el("input", { type: "range", class: "audio-point", id: id("point"), name: "trace", min: "0", max: String(STEPS - 1), step: "1", value: "0", "aria-describedby": id("reading"), "data-audio-point": "" });
     this.reading = el("p", { class: "hint", id: id("reading"), "data-audio-reading": "" });
@@ -166,7 +168,6 @@ class AudioPanel {
       if (on.checked) this.speech.set(level.value);
     });
     this.play.addEventListener("click", () => (this.playing ? this.stop(true) : this.start()));
-    keys.addEventListener("click", () => showKeys(this.inst, keys));
     this.slider.addEventListener("input", () => this.goTo(Number(this.slider.value), true));
     root.addEventListener("keydown", (ev) => this.key(ev));
   }

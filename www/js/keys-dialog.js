@@ -21,9 +21,9 @@ const CSS = `.pw dialog.pw-keys{max-width:min(40rem,calc(100vw - 2rem));max-heig
 .pw dialog.pw-keys::backdrop{background:rgb(0 0 0/.5)}
 .pw .pw-keys h2{margin:0 0 .5rem;font-size:1.25rem}
 .pw .pw-keys h3{margin:1rem 0 .25rem;font-size:1rem}
-.pw .pw-keys table{border-collapse:collapse;width:100%}
+.pw .pw-keys table{border-collapse:collapse;width:100%;table-layout:fixed}
 .pw .pw-keys th,.pw .pw-keys td{text-align:left;padding:.2rem .5rem;border-bottom:1px solid var(--pw-rule);vertical-align:top}
-.pw .pw-keys td:first-child{white-space:nowrap;font-family:monospace}
+.pw .pw-keys tr>:first-child{width:40%;font-weight:600}
 .pw .pw-keys .keys-close{float:right}`;
 
 const dialogs = new WeakMap();

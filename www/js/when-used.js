@@ -104,7 +104,7 @@ export function wireLab(inst) {
 /**
  * The audio trace, spoken results and the keys dialog (audio-panel.js): loaded by their
  * buttons, by `?` (the keys) and Alt+Shift+A (the trace) anywhere in the widget but a text
- * field, or at once where spoken results were left on (speech.js's localStorage key).
+ * field, a menu or the dialog, or at once where spoken results were left on (speech.js's localStorage key).
  */
 export function wireAudio(inst) {
   const { scope, root } = inst;
@@ -113,8 +113,8 @@ export function wireAudio(inst) {
   audio?.addEventListener("click", () => run("toggleAudio", audio));
   scope.$('[data-action="shortcuts"]')?.addEventListener("click", (ev) => run("showKeys", ev.currentTarget));
   scope.listen(root, "keydown", (ev) => {
-    const typing = ev.target.type === "text" || /^(TEXTAREA|SELECT)$/.test(ev.target.tagName) || ev.target.closest("dialog");
-    if (ev.key === "?" && !typing && !ev.ctrlKey && !ev.altKey) run("showKeys", ev.target);
+    if (ev.target.type === "text" || /^(TEXTAREA|SELECT)$/.test(ev.target.tagName) || ev.target.closest("dialog")) return;
+    if (ev.key === "?" && !ev.ctrlKey && !ev.altKey) run("showKeys", ev.target);
     else if (ev.code === "KeyA" && ev.altKey && ev.shiftKey && !ev.ctrlKey) run("focusAudio");
     else return;
     ev.preventDefault();
