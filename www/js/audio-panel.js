@@ -7,7 +7,7 @@
 // its RK4 rows with the analytic x, y, t beside them; a kept flight's from a Widget of its
 // own with no canvas), never from a second physics in JS.
 import { audioWords } from "./audio-words.js";
-import { adoptStyle } from "./feature.js";
+import { adoptStyle, el } from "./feature.js";
 import { fmtMeasure, getPath } from "./format.js";
 import { showKeys } from "./keys-dialog.js";
 import { SPEEDS, planTrace, playPlan } from "./sonify.js";
@@ -35,13 +35,6 @@ const CSS = `.pw .audio{border:1px solid var(--pw-border);border-radius:6px;padd
 
 const panels = new WeakMap(); // by Instance
 const byRoot = new WeakMap(); // the same panels, by the widget's element
-
-function el(tag, attrs = {}, text) {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  if (text !== undefined) e.textContent = text;
-  return e;
-}
 
 async function panelOf(inst) {
   if (!panels.has(inst)) {

@@ -1,5 +1,5 @@
 // What every feature loaded on first use (the lab, and the panels after it) shares: its
-// own word catalogs and its own few styles. This module is itself loaded on first use,
+// own word catalogs, its own few styles and the elements it builds (el). This module is itself loaded on first use,
 // with the first such feature; the default page does not carry it.
 
 /**
@@ -28,4 +28,12 @@ export function adoptStyle(css) {
   sheet.replaceSync(css);
   document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
   adopted.add(css);
+}
+
+/** An element with attributes `attrs` and, if given, text `text` (never HTML). */
+export function el(tag, attrs = {}, text) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  if (text !== undefined) e.textContent = text;
+  return e;
 }

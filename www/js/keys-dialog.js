@@ -4,7 +4,7 @@
 // its first control when it opens, Tab and Shift+Tab kept inside, Escape or Close shuts it
 // and focus goes back to what opened it.
 import { audioWords } from "./audio-words.js";
-import { adoptStyle } from "./feature.js";
+import { adoptStyle, el } from "./feature.js";
 
 /** The groups and their rows: keys.<row>.key (the keys) and keys.<row> (what they do). */
 export const KEY_GROUPS = [
@@ -27,13 +27,6 @@ const CSS = `.pw dialog.pw-keys{max-width:min(40rem,calc(100vw - 2rem));max-heig
 .pw .pw-keys .keys-close{float:right}`;
 
 const dialogs = new WeakMap();
-
-function el(tag, attrs = {}, text) {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  if (text !== undefined) e.textContent = text;
-  return e;
-}
 
 /** Opens the keys dialog of widget `inst`; focus returns to `opener` when it closes. */
 export async function showKeys(inst, opener) {
