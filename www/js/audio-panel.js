@@ -402,13 +402,19 @@ function audioTime(plan, p, axis, speed, first, last) {
  */
 export function fromRows(rows, r, model) {
   const list = Array.isArray(rows) ? rows : [];
-  if (model === "vacuum") {
-    return { points: list.map(({ t, x, y, theta }) => ({ t, x, y, theta })), marks: { apex: getPath(r, "vacuum.apex"), impact: getPath(r, "vacuum.impact") } };
-  }
+  const vacuum = model === "vacuum";
   const analytic = model === "analytic";
-  const points = list.map((p) => (analytic ? { t: p.analytic_t, x: p.analytic_x, y: p.analytic_y, theta: p.theta } : { t: p.t, x: p.x, y: p.y, theta: p.theta }));
-  return {
-    points: points.filter((p) => [p.t, p.x, p.y].every(Number.isFinite)),
-    marks: { apex: getPath(r, `apex.${model}`), impact: getPath(r, `impact.${model}`), asymptote: getPath(r, `asymptote.${model}`) },
-  };
+  const points = list.map((p) => (analytic ? { t: p.analytic_t, x: p.analytic_x, y: p.analytic_y, theta: p.theta } : { t: p.t, x: p.x, y: p.y, theta: p.theta }))
+    .filter((p) => [p.t, p.x, p.y].every(Number.isFinite));
+  const marks = vacuum
+    ? { apex: getPath(r, "vacuum.apex"), impact: getPath(r, "vacuum.impact") }
+    : { apex: getPath(r, `apex.${model}`), impact: getPath(r, `impact.${model}`), asymptote: getPath(r, `asymptote.${model}`) };
+  // The rows end at the step nearest the impact: the impact itself (y = -h0) ends the curve.
+  const last = points[points.length - 1];
+  const { impact } = marks;
+  const ground = -(getPath(r, "params.h0") || 0);
+  if (last && impact && [impact.t, impact.x].every(Number.isFinite) && impact.t > last.t + 1e-9) {
+    points.push({ t: impact.t, x: impact.x, y: ground, theta: impact.theta });
+  }
+  return { points, marks };
 }
