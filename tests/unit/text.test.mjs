@@ -9,6 +9,7 @@ import en from "../../www/i18n/en.js";
 import labEn from "../../www/i18n-lab/en.js";
 import moreEn from "../../www/i18n-more/en.js";
 import taskEn from "../../www/i18n-task/en.js";
+import audioEn from "../../www/i18n-audio/en.js";
 import { CHARTS, FLAGS, PARAMS, PLANETS, PROJECTILES } from "../../www/js/schema.js";
 import { escapeHtml, makeText, mathHtml, placeholders, plainText } from "../../www/js/text.js";
 
@@ -29,12 +30,13 @@ test("every literal key the page's modules use is in the English catalog", () =>
   }
   assert.ok(used.size > 80, `found ${used.size} keys`);
   // The lab's words (lab.*) are in its own catalog, loaded with it (www/i18n-lab/), the
-  // challenge's (task.*) in www/i18n-task/; the words shown on first use are in www/i18n-more/.
-  const missing = [...used].filter((k) => !(k in en) && !(k in moreEn) && !(k.startsWith("lab.") && k in labEn) && !(k.startsWith("task.") && k in taskEn));
+  // challenge's (task.*) in www/i18n-task/, the audio trace's, spoken results' and keys dialog's
+  // in www/i18n-audio/; the words shown on first use are in www/i18n-more/.
+  const missing = [...used].filter((k) => !(k in en) && !(k in moreEn) && !(k.startsWith("lab.") && k in labEn) && !(k.startsWith("task.") && k in taskEn) && !(k in audioEn));
   assert.deepEqual(missing, []);
 });
 
-for (const [feature, english] of [["lab", labEn], ["task", taskEn]]) {
+for (const [feature, english] of [["lab", labEn], ["task", taskEn], ["audio", audioEn]]) {
   test(`the ${feature}'s catalogs (www/i18n-${feature}/) have English's keys and placeholders, in every language of www/i18n`, async () => {
     const DIR = join(ROOT, `www/i18n-${feature}`);
     const codes = readdirSync(I18N).filter((f) => f.endsWith(".js")).sort();

@@ -281,5 +281,8 @@ export default {
   "action.zoom-out": "Verkleinern",
   "action.zoom-reset": "Zoom zurücksetzen",
   "lock.fixed": "von der Aufgabe festgelegt",
-  "task.not_started": "Die Aufgabe konnte nicht starten"
+  "task.not_started": "Die Aufgabe konnte nicht starten",
+  "action.audio": "Kurve anhören",
+  "action.shortcuts": "Tastenkürzel",
+  "action.animate": "Trotzdem animieren"
 };

@@ -282,5 +282,8 @@ export default {
   "action.zoom-out": "Zoom out",
   "action.zoom-reset": "Reset zoom",
   "lock.fixed": "fixed by the task",
-  "task.not_started": "The task could not start"
+  "task.not_started": "The task could not start",
+  "action.audio": "Hear the curve",
+  "action.shortcuts": "Keyboard shortcuts",
+  "action.animate": "Animate anyway"
 };

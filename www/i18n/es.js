@@ -281,5 +281,8 @@ export default {
   "action.zoom-out": "Alejar",
   "action.zoom-reset": "Restablecer zoom",
   "lock.fixed": "fijado por la tarea",
-  "task.not_started": "No se pudo iniciar la tarea"
+  "task.not_started": "No se pudo iniciar la tarea",
+  "action.audio": "Escuchar la curva",
+  "action.shortcuts": "Atajos de teclado",
+  "action.animate": "Animar de todos modos"
 };

@@ -282,5 +282,8 @@ export default {
   "action.zoom-out": "Zoom arrière",
   "action.zoom-reset": "Réinitialiser le zoom",
   "lock.fixed": "fixé par l’exercice",
-  "task.not_started": "L’exercice n’a pas pu démarrer"
+  "task.not_started": "L’exercice n’a pas pu démarrer",
+  "action.audio": "Écouter la courbe",
+  "action.shortcuts": "Raccourcis clavier",
+  "action.animate": "Animer quand même"
 };

@@ -281,5 +281,8 @@ export default {
   "action.zoom-out": "Отдалить",
   "action.zoom-reset": "Сбросить масштаб",
   "lock.fixed": "задано условием задачи",
-  "task.not_started": "Не удалось запустить задачу"
+  "task.not_started": "Не удалось запустить задачу",
+  "action.audio": "Прослушать кривую",
+  "action.shortcuts": "Сочетания клавиш",
+  "action.animate": "Всё равно анимировать"
 };

@@ -19,7 +19,7 @@ import { Surface } from "./surface.js";
 import { unlocked } from "./task.js";
 import { english, loadText } from "./text.js";
 import { ensureStylesheet, loadWasm, watchWasm } from "./wasm.js";
-import { wireLab, wireOnDemand, wireResults, wireZoom } from "./when-used.js";
+import { wireAudio, wireLab, wireOnDemand, wireResults, wireZoom } from "./when-used.js";
 
 /** The parameters and flags of a state, as get() returns them (and set() takes back). */
 export const stateOf = (s) => ({
@@ -109,6 +109,7 @@ export class Instance {
     wireOnDemand(this);
     wireLab(this);
     wireResults(this);
+    wireAudio(this);
     this.lazy = new LazyCharts(scope, this.canvases, widget);
     wireZoom(this, this.canvases.trajectory); // before the probe: a pan stops the probe reading
     this.probe.wire(this.canvases.trajectory);
