@@ -21,20 +21,25 @@ import { isTrap, loadWasm, restartWasm } from "./js/wasm.js";
 
 /**
  * solve(params) -> Promise of the solve() object (the schema of src/solution.rs): the
- * three models of one launch, no drawing. Rejects with the typed errors of the wasm.
+ * three models of one launch, no drawing, and with air `models.<name>`, the literature's
+ * models (from the on-demand module, js/models.js, loaded on the first call). Rejects
+ * with the typed errors of the wasm.
  */
 export async function solve(params) {
   // Read in plain JS first: a caller's exception is a typed `bad-input` error, never a trap.
   const input = ownCopy(params);
   const wasm = await loadWasm(english);
+  let r;
   try {
-    return wasm.solve(input);
+    r = wasm.solve(input);
   } catch (e) {
     if (!isTrap(e)) throw e;
     // A trap (a bug): the page gets a fresh instance; this call is not retried.
     restartWasm(wasm, english).catch(() => {});
     throw Object.assign(new Error(english.t("error.solve.restarted")), { param: "solve", reason: "restarted" });
   }
+  if (r.model === "drag") r.models = await import("./js/models.js").then((m) => m.estimates(r.params));
+  return r;
 }
 
 /**

@@ -7,7 +7,10 @@
 //! It depends on `projectile-widget` without its feature `page`, so none of the
 //! widget's exports (`Widget`, `solve`) are linked into this module, and the
 //! fit is not in the widget's module either (nothing there calls it).
+//! The literature's models and their error map load here too ([`models`]).
 #![cfg(target_arch = "wasm32")]
+
+mod models;
 
 use js_sys::{Array, Reflect};
 use projectile_widget::lab::fit::{fit as run_fit, BallInput, FitInput};

@@ -7,6 +7,7 @@ import { join } from "node:path";
 import { fileURLToPath } from "node:url";
 import en from "../../www/i18n/en.js";
 import labEn from "../../www/i18n-lab/en.js";
+import modelsEn from "../../www/i18n-models/en.js";
 import { CHARTS, FLAGS, PARAMS, PLANETS, PROJECTILES } from "../../www/js/schema.js";
 import { escapeHtml, makeText, mathHtml, placeholders, plainText } from "../../www/js/text.js";
 
@@ -24,25 +25,28 @@ test("every literal key the page's modules use is in the English catalog", () =>
     for (const m of readFileSync(file, "utf8").matchAll(/\b(?:t|html|has)\(\s*"([\w.\-/^]+)"/g)) used.add(m[1]);
   }
   assert.ok(used.size > 80, `found ${used.size} keys`);
-  // The lab's words (lab.*) are in its own catalog, loaded with it (www/i18n-lab/).
-  const missing = [...used].filter((k) => !(k in en) && !(k.startsWith("lab.") && k in labEn));
+  // The lab's words (lab.*) are in its own catalog, loaded with it (www/i18n-lab/); the
+  // models' (models.*, model.*) in theirs (www/i18n-models/).
+  const missing = [...used].filter((k) => !(k in en) && !(k.startsWith("lab.") && k in labEn) && !(k.startsWith("model") && k in modelsEn));
   assert.deepEqual(missing, []);
 });
 
-test("the lab's catalogs (www/i18n-lab/) have English's keys and placeholders, in every language of www/i18n", async () => {
-  const LAB = join(ROOT, "www/i18n-lab");
-  const codes = readdirSync(I18N).filter((f) => f.endsWith(".js")).sort();
-  assert.deepEqual(readdirSync(LAB).filter((f) => f.endsWith(".js")).sort(), codes);
-  for (const file of codes) {
-    const src = readFileSync(join(LAB, file), "utf8");
-    const parsed = JSON.parse(src.slice(src.indexOf("{", src.indexOf("export default")), src.lastIndexOf("}") + 1));
-    assert.deepEqual(Object.keys(parsed).sort(), Object.keys(labEn).sort(), `lab/${file}: keys`);
-    for (const [k, v] of Object.entries(parsed)) {
-      assert.deepEqual(placeholders(v), placeholders(labEn[k]), `lab/${file}: ${k}'s placeholders`);
-      assert.ok(!/[<>]/.test(v), `lab/${file}: ${k} has markup`);
+for (const [dir, english] of [["i18n-lab", labEn], ["i18n-models", modelsEn]]) {
+  test(`the catalogs of www/${dir}/ have English's keys and placeholders, in every language of www/i18n`, async () => {
+    const DIR = join(ROOT, "www", dir);
+    const codes = readdirSync(I18N).filter((f) => f.endsWith(".js")).sort();
+    assert.deepEqual(readdirSync(DIR).filter((f) => f.endsWith(".js")).sort(), codes);
+    for (const file of codes) {
+      const src = readFileSync(join(DIR, file), "utf8");
+      const parsed = JSON.parse(src.slice(src.indexOf("{", src.indexOf("export default")), src.lastIndexOf("}") + 1));
+      assert.deepEqual(Object.keys(parsed).sort(), Object.keys(english).sort(), `${dir}/${file}: keys`);
+      for (const [k, v] of Object.entries(parsed)) {
+        assert.deepEqual(placeholders(v), placeholders(english[k]), `${dir}/${file}: ${k}'s placeholders`);
+        assert.ok(!/[<>]/.test(v), `${dir}/${file}: ${k} has markup`);
+      }
     }
-  }
-});
+  });
+}
 
 test("every key built from the schema is in the English catalog", () => {
   const keys = [];

@@ -377,5 +377,6 @@ export default {
   "results.speed.apex": "Geschwindigkeit (2) im Scheitel *V*(0) =",
   "results.speed.impact": "beim Aufprall *V*(*θ*_{d}) =",
   "results.speed.terminal": "Endgeschwindigkeit *V*_{term} = 1/√*k* =",
-  "results.worst": "Über den ganzen Bereich der Schieberegler gemessen (53.700 Würfe vom Boden), liegt die analytische Spalte innerhalb von 1,7 % des exakten Werts für x_as, 0,82 % für H, 0,56 % für L und 0,68 % für T. Über alles, was solve() annimmt (θ0 von 0,0001° bis 89,999°, V0√k von 0,0001 bis 10.000), liegt sie innerhalb von 1,72 % für x_as (am schlechtesten für θ0 → 0 mit V0√k ≈ 0,3), 0,82 % für H, 0,56 % für L und 0,78 % für T; aus einer Abwurfhöhe innerhalb von 1,72 % für L und 1,2 % für T."
+  "results.worst": "Über den ganzen Bereich der Schieberegler gemessen (53.700 Würfe vom Boden), liegt die analytische Spalte innerhalb von 1,7 % des exakten Werts für x_as, 0,82 % für H, 0,56 % für L und 0,68 % für T. Über alles, was solve() annimmt (θ0 von 0,0001° bis 89,999°, V0√k von 0,0001 bis 10.000), liegt sie innerhalb von 1,72 % für x_as (am schlechtesten für θ0 → 0 mit V0√k ≈ 0,3), 0,82 % für H, 0,56 % für L und 0,78 % für T; aus einer Abwurfhöhe innerhalb von 1,72 % für L und 1,2 % für T.",
+  "action.models": "Modelle der Literatur vergleichen"
 };

@@ -378,5 +378,6 @@ export default {
   "results.speed.apex": "Speed (2) at the apex *V*(0) =",
   "results.speed.impact": "at impact *V*(*θ*_{d}) =",
   "results.speed.terminal": "terminal *V*_{term} = 1/√*k* =",
-  "results.worst": "Measured over the sliders' whole range (53,700 launches from the ground), the analytic column is within 1.7 % of exact for x_as, 0.82 % for H, 0.56 % for L and 0.68 % for T. Over everything solve() accepts (θ0 from 0.0001° to 89.999°, V0√k from 0.0001 to 10,000) it is within 1.72 % for x_as (worst as θ0 → 0, with V0√k ≈ 0.3), 0.82 % for H, 0.56 % for L and 0.78 % for T; from a height, 1.72 % for L and 1.2 % for T."
+  "results.worst": "Measured over the sliders' whole range (53,700 launches from the ground), the analytic column is within 1.7 % of exact for x_as, 0.82 % for H, 0.56 % for L and 0.68 % for T. Over everything solve() accepts (θ0 from 0.0001° to 89.999°, V0√k from 0.0001 to 10,000) it is within 1.72 % for x_as (worst as θ0 → 0, with V0√k ≈ 0.3), 0.82 % for H, 0.56 % for L and 0.78 % for T; from a height, 1.72 % for L and 1.2 % for T.",
+  "action.models": "Compare the literature's models"
 };

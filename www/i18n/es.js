@@ -377,5 +377,6 @@ export default {
   "results.speed.apex": "Velocidad (2) en el vértice *V*(0) =",
   "results.speed.impact": "en el impacto *V*(*θ*_{d}) =",
   "results.speed.terminal": "velocidad límite *V*_{term} = 1/√*k* =",
-  "results.worst": "Medida en todo el rango de los controles (53 700 lanzamientos desde el suelo), la columna analítica está a menos del 1,7 % del valor exacto en x_as, del 0,82 % en H, del 0,56 % en L y del 0,68 % en T. En todo lo que acepta solve() (θ0 de 0,0001° a 89,999°, V0√k de 0,0001 a 10 000) está a menos del 1,72 % en x_as (el peor caso, con θ0 → 0 y V0√k ≈ 0,3), del 0,82 % en H, del 0,56 % en L y del 0,78 % en T; desde una altura, a menos del 1,72 % en L y del 1,2 % en T."
+  "results.worst": "Medida en todo el rango de los controles (53 700 lanzamientos desde el suelo), la columna analítica está a menos del 1,7 % del valor exacto en x_as, del 0,82 % en H, del 0,56 % en L y del 0,68 % en T. En todo lo que acepta solve() (θ0 de 0,0001° a 89,999°, V0√k de 0,0001 a 10 000) está a menos del 1,72 % en x_as (el peor caso, con θ0 → 0 y V0√k ≈ 0,3), del 0,82 % en H, del 0,56 % en L y del 0,78 % en T; desde una altura, a menos del 1,72 % en L y del 1,2 % en T.",
+  "action.models": "Comparar los modelos de la literatura"
 };

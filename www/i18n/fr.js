@@ -378,5 +378,6 @@ export default {
   "results.speed.apex": "Vitesse (2) au sommet *V*(0) =",
   "results.speed.impact": "à l’impact *V*(*θ*_{d}) =",
   "results.speed.terminal": "vitesse limite *V*_{term} = 1/√*k* =",
-  "results.worst": "Mesurée sur toute la plage des curseurs (53 700 lancers depuis le sol), la colonne analytique est à moins de 1,7 % de l’exact pour x_as, 0,82 % pour H, 0,56 % pour L et 0,68 % pour T. Sur tout ce qu’accepte solve() (θ0 de 0,0001° à 89,999°, V0√k de 0,0001 à 10 000), elle est à moins de 1,72 % pour x_as (le pire cas quand θ0 → 0, avec V0√k ≈ 0,3), 0,82 % pour H, 0,56 % pour L et 0,78 % pour T ; depuis une hauteur, à moins de 1,72 % pour L et 1,2 % pour T."
+  "results.worst": "Mesurée sur toute la plage des curseurs (53 700 lancers depuis le sol), la colonne analytique est à moins de 1,7 % de l’exact pour x_as, 0,82 % pour H, 0,56 % pour L et 0,68 % pour T. Sur tout ce qu’accepte solve() (θ0 de 0,0001° à 89,999°, V0√k de 0,0001 à 10 000), elle est à moins de 1,72 % pour x_as (le pire cas quand θ0 → 0, avec V0√k ≈ 0,3), 0,82 % pour H, 0,56 % pour L et 0,78 % pour T ; depuis une hauteur, à moins de 1,72 % pour L et 1,2 % pour T.",
+  "action.models": "Comparer les modèles de la littérature"
 };

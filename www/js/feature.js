@@ -29,3 +29,11 @@ export function adoptStyle(css) {
   document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
   adopted.add(css);
 }
+
+/** An element with attributes `attrs` and, if given, text `text` (never HTML). */
+export function el(tag, attrs = {}, text) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  if (text !== undefined) e.textContent = text;
+  return e;
+}

@@ -1,53 +1,17 @@
 // The fit drawn (js/lab-panel.js): the measured points on an overlay of the trajectory
 // chart, placed by the widget's own flight, and the residual chart of the fit beside
 // that of the drag-free fit, with its text alternative. Each takes the panel.
-import { el, sig } from "./lab-markup.js";
+import { frameMap, overlayOf } from "./chart-frame.js";
+import { sig } from "./lab-markup.js";
 
 const RESIDUAL_HEIGHT = 180; // CSS px
-
-/** The chart's data-to-pixel map, read off Widget `w`'s own flight (flight_at): linear per axis; null if none. */
-function frameMap(w) {
-  if (!w) return null;
-  let end;
-  try {
-    end = w.flight_at(1e9);
-  } catch {
-    return null;
-  }
-  if (!end) return null;
-  const samples = [];
-  for (let i = 0; i <= 8; i++) {
-    const s = w.flight_at((end.t * i) / 8);
-    if (s) samples.push(s);
-  }
-  const axis = (c, k) => {
-    let best = null;
-    for (const a of samples) for (const b of samples) if (!best || Math.abs(a[c] - b[c]) > Math.abs(best[0][c] - best[1][c])) best = [a, b];
-    const [a, b] = best;
-    if (!(Math.abs(a[c] - b[c]) > 0)) return null;
-    const scale = (a.ball[k] - b.ball[k]) / (a[c] - b[c]);
-    return (v) => a.ball[k] + (v - a[c]) * scale;
-  };
-  const px = axis("x", 0);
-  const py = axis("y", 1);
-  return px && py ? { px, py, plot: end.plot } : null;
-}
 
 /** The measured points on an overlay of the trajectory chart, in its frame. */
 export function drawPoints(panel) {
   const main = panel.scope.$('canvas[data-chart="trajectory"]');
   if (!main || panel.scope.destroyed) return;
-  let o = panel.scope.$('canvas[data-overlay="lab"]');
-  if (!o) {
-    o = el("canvas", { class: "overlay", "data-overlay": "lab", "aria-hidden": "true" });
-    main.parentElement.append(o);
-  }
-  if (o.width !== main.width || o.height !== main.height) {
-    o.width = main.width;
-    o.height = main.height;
-  }
+  const o = overlayOf(main, "lab");
   const ctx = o.getContext("2d");
-  ctx.clearRect(0, 0, o.width, o.height);
   const map = panel.points && panel.result && frameMap(panel.inst.widget);
   if (!map) return;
   const { x0, h0 } = panel.result.params;

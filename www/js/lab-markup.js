@@ -2,18 +2,13 @@
 // the y axis, the parameters the fit frees) and the results (readouts, the residual
 // chart's figure, the CSV button). Each takes the panel, whose t() words it, and sets the
 // panel's fields for the elements it reads later. Every text is set with textContent.
+import { el } from "./feature.js";
+
+export { el };
 
 /** The parameters a fit may free, in the order the panel lists them. */
 export const FREE = ["v0", "theta0", "k", "h0", "t0", "x0"];
 const UNITS = { v0: "m/s", theta0: "°", k: "s²/m²", h0: "m", t0: "s", x0: "m" };
-
-/** An element with attributes `attrs` and, if given, text `text` (never HTML). */
-export function el(tag, attrs = {}, text) {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  if (text !== undefined) e.textContent = text;
-  return e;
-}
 
 /** A number with `digits` significant digits, in the reader's decimal format. */
 export const sig = (x, digits = 4) => (Number.isFinite(x) ? Number(x.toPrecision(digits)).toString() : "–");

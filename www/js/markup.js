@@ -218,6 +218,7 @@ function controlsMarkup(id, text) {
           <button type="button" data-action="export-csv">${text.html("action.export-csv")}</button>
           <button type="button" data-action="export-csv-below">${text.html("action.export-csv-below")}</button>
           <button type="button" data-action="lab" aria-expanded="false">${text.html("action.lab")}</button>
+          <button type="button" data-action="models" aria-expanded="false">${text.html("action.models")}</button>
         </div>
       </form>
     </section>`;

@@ -16,7 +16,7 @@ export function invalid13(text, r) {
 export function updateReadouts(scope, text, r, k) {
   const f13 = invalid13(text, r);
   for (const el of scope.$$("[data-readout]")) {
-    if (el.closest("[data-lab]")) continue; // the lab's fit.* readouts (js/lab-panel.js)
+    if (el.closest("[data-lab],[data-models]")) continue; // the lab's and the models' own (js/lab-panel.js, models-panel.js)
     const key = el.dataset.readout;
     const words = f13 !== undefined && key === "asymptote.formula13";
     if (key === "asymptote.formula13") el.classList.toggle("num", !words); // words wrap, numbers do not

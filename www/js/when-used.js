@@ -93,10 +93,14 @@ export function wireOnDemand(inst) {
   })));
 }
 
-/** The lab (js/lab-panel.js, its words and its wasm) loads on the first press of its button. */
+/**
+ * The lab (js/lab-panel.js, its words and its wasm) and the models (js/models-panel.js, on
+ * the same wasm) load on the first press of their buttons.
+ */
 export function wireLab(inst) {
   const { scope, text } = inst;
-  const lab = scope.$('[data-action="lab"]');
-  lab?.addEventListener("click", () => import("./lab-panel.js").then((m) => m.openLab(inst, lab, validateParams)).catch((e) =>
-    inst.messages.alert("calc", { title: text.t("action.lab"), text: errorText(e, text), dismissible: true })));
+  const open = (b, load) => b?.addEventListener("click", () => load(b).catch((e) =>
+    inst.messages.alert("calc", { title: text.t(`action.${b.dataset.action}`), text: errorText(e, text), dismissible: true })));
+  open(scope.$('[data-action="lab"]'), (b) => import("./lab-panel.js").then((m) => m.openLab(inst, b, validateParams)));
+  open(scope.$('[data-action="models"]'), (b) => import("./models-panel.js").then((m) => m.openModels(inst, b)));
 }

@@ -3,8 +3,9 @@
 //! 300 sqrt(0.1) = 94.9 (log-spaced) and theta0 from 0.5 to 89.5 deg, from the
 //! ground. There every relative error depends on V0 sqrt(k) and theta0 alone
 //! (lengths scale as 1/(g k), times as 1/sqrt(g k)), so one map covers every
-//! v0, k and g: the maps are computed once, by `cargo xtask figures`, not in
-//! the page.
+//! v0, k and g. `cargo xtask figures` computes the maps once ([`Map::new`],
+//! natively, on two threads); the page computes its one map at a time cell
+//! by cell in the on-demand wasm module ([`cell`], `lab/`'s `mapCells`).
 //!
 //! [`Map::new`] solves each cell once by the exact model and by every model
 //! of [`MODELS`]; [`Map::table`] is the table of docs/physics.md (each
@@ -14,9 +15,7 @@
 
 use super::{Estimate, Quantity, MODELS};
 use crate::physics::exact::Exact;
-use crate::physics::optimum::best;
 use crate::physics::params::Launch;
-use crate::physics::Trajectory;
 
 /// The sliders' V0 sqrt(k): 1 m/s at k = 1e-5 to 300 m/s at k = 0.1.
 pub const RATIO_RANGE: (f64, f64) = (0.003_162_277_660_168_379_5, 94.868_329_805_051_38);
@@ -66,7 +65,9 @@ pub fn axis(n: usize, (lo, hi): (f64, f64), log: bool) -> Vec<f64> {
         .collect()
 }
 
-fn cell(ratio: f64, theta0: f64) -> Option<Cell> {
+/// One cell of the map: the launch (V0 sqrt k, theta0 degrees) at k = g = 1
+/// solved exactly and by every model; `None` outside the accepted domain.
+pub fn cell(ratio: f64, theta0: f64) -> Option<Cell> {
     let launch = Launch::new(ratio, theta0, 1.0, 1.0).ok()?;
     let e = Exact::new(&launch);
     let exact = Quantity::ALL.map(|q| q.exact(&e));
@@ -78,9 +79,21 @@ fn cell(ratio: f64, theta0: f64) -> Option<Cell> {
     })
 }
 
+impl Cell {
+    /// Model `m`'s relative error in `q` here, and whether the value is
+    /// valid (claimed, not broken); `None` where it gives no value.
+    pub fn error(&self, m: usize, q: Quantity) -> Option<(f64, bool)> {
+        let exact = self.exact[Quantity::ALL.iter().position(|&p| p == q)?];
+        let (v, valid) = self.models[m].value(q)?;
+        Some((((v - exact) / exact).abs(), valid))
+    }
+}
+
 impl Map {
-    /// The map of `n_ratio` by `n_angle` cells (on two threads).
+    /// The map of `n_ratio` by `n_angle` cells (on two threads; natively).
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn new(n_ratio: usize, n_angle: usize) -> Map {
+        use crate::physics::Trajectory;
         let ratios = axis(n_ratio, RATIO_RANGE, true);
         let angles = axis(n_angle, THETA0_RANGE, false);
         let points: Vec<(f64, f64)> = angles
@@ -100,8 +113,9 @@ impl Map {
         let best = ratios
             .iter()
             .map(|&r| {
-                Launch::new(r, 45.0, 1.0, 1.0)
-                    .map_or(f64::NAN, |l| best(&l, |l| Exact::new(l).impact().x).theta0)
+                Launch::new(r, 45.0, 1.0, 1.0).map_or(f64::NAN, |l| {
+                    crate::physics::optimum::best(&l, |l| Exact::new(l).impact().x).theta0
+                })
             })
             .collect();
         Map {
@@ -120,9 +134,7 @@ impl Map {
     /// Model `m`'s relative error in `q` at a cell, and whether the value
     /// is valid there (claimed, not broken); `None` where it gives no value.
     pub fn error(&self, m: usize, q: Quantity, c: &Cell) -> Option<(f64, bool)> {
-        let exact = c.exact[Quantity::ALL.iter().position(|&p| p == q)?];
-        let (v, valid) = c.models[m].value(q)?;
-        Some((((v - exact) / exact).abs(), valid))
+        c.error(m, q)
     }
 
     /// Whether model `m`'s `q` breaks at the cell.
@@ -249,6 +261,7 @@ pub struct Row {
 
 /// A relative error as the table prints it (natively only: the table is
 /// documentation).
+#[cfg(not(target_arch = "wasm32"))]
 fn pct(v: f64) -> String {
     if v >= 10.0 {
         format!("{:.1e} %", 100.0 * v)
@@ -258,6 +271,7 @@ fn pct(v: f64) -> String {
 }
 
 /// The table as Markdown, one row per model and quantity.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn markdown(rows: &[Row]) -> String {
     let mut out = String::from(
         "| model | quantity | worst error (V0√k, θ0) | within 1 % | breaks | claim | worst inside the claim |\n\

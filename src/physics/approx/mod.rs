@@ -29,7 +29,6 @@
 
 pub mod best_angle_fit;
 pub mod chudinov2014;
-#[cfg(not(target_arch = "wasm32"))]
 pub mod map;
 pub mod paper;
 pub mod warburton2010;

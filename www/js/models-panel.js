@@ -1,0 +1,426 @@
+// The models panel (issue 24): the literature's closed forms beside the paper's, loaded on
+// the first press of data-action="models" (when-used.js) with its words
+// (i18n-models/<code>.js) and the on-demand wasm module (js/models.js). Here: the overlay
+// of a model's y(x) on the trajectory chart (one radio group), a row per model with each
+// value and its error against exact (data-readout="models.<key>.<quantity>", the solve()
+// path, and "….error"), and the error map (js/models-map.js). Every text is textContent.
+import { adoptStyle, el, featureWords } from "./feature.js";
+import { frameMap, overlayOf } from "./chart-frame.js";
+import { fmtAngle, fmtMeasure, fmtPercent, fmtSigDigits, getPath, isNum } from "./format.js";
+import { BANDS, BROKEN, CLAIM, ErrorMap, drawMap, nextTask, sizeMap } from "./models-map.js";
+import { estimates, modelList, modelPath } from "./models.js";
+
+// One import each (not a template): esbuild then shares no glob helper with the page.
+const CATALOGS = {
+  en: () => import("../i18n-models/en.js"),
+  de: () => import("../i18n-models/de.js"),
+  es: () => import("../i18n-models/es.js"),
+  fr: () => import("../i18n-models/fr.js"),
+  ru: () => import("../i18n-models/ru.js"),
+};
+
+/** The table's columns: the estimate's key, the exact value's solve() path, its format. */
+const COLUMNS = [
+  ["l", "impact.exact.x", fmtMeasure],
+  ["h", "apex.exact.y", fmtMeasure],
+  ["t", "impact.exact.t", fmtMeasure],
+  ["xA", "apex.exact.x", fmtMeasure],
+  ["xAs", "asymptote.exact", fmtMeasure],
+  ["bestTheta0", "optimum.exact.theta0", fmtAngle],
+];
+/** Each path's own colour and dash on the trajectory chart (light, dark): Okabe–Ito, 4.5:1 or more on the chart. */
+const PATH_STYLES = [
+  { light: "#b34700", dark: "#ff9e5e", dash: [9, 4] },
+  { light: "#0060a0", dark: "#7cc4f0", dash: [2, 3] },
+  { light: "#8a3b78", dark: "#e59ad3", dash: [12, 3, 2, 3] },
+];
+const PATH_POINTS = 240;
+
+const CSS = `.pw .models{border:1px solid currentColor;border-radius:6px;padding:.75rem;margin:0 0 1rem}
+.pw .models fieldset{border:0;padding:0;margin:.5rem 0}
+.pw .models fieldset label{margin-right:1rem;white-space:nowrap}
+.pw .models td .sub-label,.pw .models th .sub-label{display:block}
+.pw .models td.invalid,.pw .models .invalid{white-space:normal}
+.pw .models-map figure{margin:.5rem 0 0}
+.pw .models-map canvas{display:block;width:100%;background:var(--pw-surface,#fff);color:var(--pw-text,#000)}
+.pw .models-map label{margin-right:.5rem}
+.pw .models-map select{margin-right:1rem}
+.pw .models-legend{display:flex;flex-wrap:wrap;gap:.25rem 1rem;list-style:none;padding:0;margin:.5rem 0}
+.pw .models-legend span{display:inline-block;width:1.1em;height:.9em;vertical-align:-.1em;margin-right:.3em;border:1px solid var(--pw-border,#767676)}
+${BANDS.map(([, c], i) => `.pw .models-legend .b${i}{background:${c}}`).join("\n")}
+.pw .models-legend .broken{background:${BROKEN}}
+.pw .models-legend .contour{border:0;border-top:2px solid currentColor;height:0;vertical-align:.25em}
+.pw .models-legend .claim{border:0;border-top:2.5px dashed ${CLAIM};height:0;vertical-align:.25em}
+.pw .models-legend .launch{border:2px solid currentColor;border-radius:50%;width:.8em;height:.8em}`;
+
+const panels = new WeakMap();
+
+/** Opens (or toggles) the models panel of widget instance `inst`. */
+export async function openModels(inst, button) {
+  let panel = panels.get(inst);
+  if (!panel) {
+    adoptStyle(CSS);
+    const [t, list] = await Promise.all([featureWords(CATALOGS, inst.text.code), modelList()]);
+    panel = new ModelsPanel(inst, button, t, list);
+    panels.set(inst, panel);
+  }
+  panel.toggle();
+  return panel;
+}
+
+class ModelsPanel {
+  constructor(inst, button, t, list) {
+    Object.assign(this, { inst, button, t, list, text: inst.text, scope: inst.scope });
+    this.paths = list.filter((m) => m.path).map((m) => m.key);
+    this.overlay = "";
+    this.map = new ErrorMap();
+    this.build();
+  }
+
+  toggle() {
+    this.root.hidden = !this.root.hidden;
+    this.button.setAttribute("aria-expanded", String(!this.root.hidden));
+    if (!this.root.hidden) {
+      this.root.querySelector("h3").focus();
+      this.refresh();
+    } else this.drawOverlay();
+  }
+
+  build() {
+    const { t, scope } = this;
+    const id = (n) => scope.id(`models-${n}`);
+    const root = (this.root = el("section", { class: "models", "aria-labelledby": id("h"), "data-models": "" }));
+    root.hidden = true;
+    root.append(el("h3", { id: id("h"), tabindex: "-1" }, t("models.title")), el("p", { class: "hint" }, t("models.intro")));
+    this.noair = el("p", { class: "hint", "data-models-noair": "" }, t("models.noair"));
+    this.noair.hidden = true;
+    root.append(this.noair);
+    // The overlay: one radio group, "none" first.
+    const group = el("fieldset", { "data-models-overlay": "" });
+    group.append(el("legend", {}, t("models.overlay")));
+    for (const key of ["", ...this.paths]) {
+      const input = el("input", { type: "radio", name: id("overlay"), value: key, id: id(`overlay-${key || "none"}`) });
+      input.checked = key === this.overlay;
+      input.addEventListener("change", () => {
+        if (!input.checked) return;
+        this.overlay = key;
+        this.drawOverlay();
+      });
+      const label = el("label", { for: id(`overlay-${key || "none"}`) });
+      label.append(input, document.createTextNode(` ${key ? t("models.overlay.path", { model: t(`model.${key}`) }) : t("models.overlay.none")}`));
+      group.append(label);
+    }
+    this.heightNote = el("p", { class: "hint" }, t("models.overlay.height"));
+    this.heightNote.hidden = true;
+    group.append(this.heightNote);
+    root.append(group);
+    root.append(this.tableMarkup(id));
+    root.append(this.mapMarkup(id));
+    this.live = el("p", { class: "visually-hidden", role: "status", "aria-live": "polite", "aria-atomic": "true", "data-models-live": "" });
+    root.append(this.live);
+    (scope.$(".content") || this.inst.root).prepend(root);
+    // The overlay and the rows follow the launch, the map's mark too; the overlay follows the chart.
+    const redraw = () => this.scheduleDraw();
+    this.inst.root.addEventListener("projectile-change", () => this.refresh());
+    const frame = scope.$('canvas[data-chart="trajectory"]');
+    if (frame) {
+      for (const ev of ["pointerup", "wheel", "keyup"]) frame.parentElement.addEventListener(ev, redraw, { passive: true });
+      if (typeof ResizeObserver === "function") {
+        const ro = new ResizeObserver(() => {
+          redraw();
+          this.drawMapNow();
+        });
+        ro.observe(frame);
+        scope.cleanups.push(() => ro.disconnect());
+      }
+      if (typeof IntersectionObserver === "function") {
+        const io = new IntersectionObserver((es) => es.some((e) => e.isIntersecting) && redraw());
+        io.observe(frame);
+        scope.cleanups.push(() => io.disconnect());
+      }
+    }
+  }
+
+  tableMarkup(id) {
+    const { t } = this;
+    const wrap = el("div", { class: "table-wrap" });
+    const table = el("table", { class: "readouts", "data-models-table": "" });
+    table.append(el("caption", {}, t("models.table.caption")));
+    const head = el("tr");
+    head.append(el("th", { scope: "col" }, t("models.table.model")));
+    for (const [q] of COLUMNS) head.append(el("th", { scope: "col", class: "num" }, t(`models.q.${q}`)));
+    const thead = el("thead");
+    thead.append(head);
+    const body = el("tbody");
+    const exact = el("tr");
+    exact.append(el("th", { scope: "row" }, t("models.table.exact")));
+    for (const [, path] of COLUMNS) exact.append(el("td", { class: "num", "data-models-exact": path }, "—"));
+    body.append(exact);
+    for (const { key } of this.list) {
+      const tr = el("tr", { "data-model": key });
+      const th = el("th", { scope: "row" }, t(`model.${key}`));
+      th.append(el("span", { class: "sub-label", "data-readout": `models.${key}.claimed` }));
+      tr.append(th);
+      for (const [q] of COLUMNS) {
+        const td = el("td", { class: "num" });
+        td.append(el("span", { "data-readout": `models.${key}.${q}` }, "—"), el("span", { class: "sub-label", "data-readout": `models.${key}.${q}.error` }));
+        tr.append(td);
+      }
+      body.append(tr);
+    }
+    table.append(thead, body);
+    this.groundNote = el("p", { class: "hint" }, t("models.ground"));
+    wrap.append(table, this.groundNote);
+    return wrap;
+  }
+
+  mapMarkup(id) {
+    const { t } = this;
+    // In a disclosure: its 5,760 launches are solved when it is first opened.
+    const details = el("details", { class: "models-map", "data-models-map": "" });
+    const summary = el("summary", { id: id("map-h") }, t("models.map.title"));
+    const fig = el("figure", { "aria-labelledby": id("map-h") });
+    details.append(summary, fig);
+    details.addEventListener("toggle", () => {
+      if (details.open) {
+        sizeMap(this.canvas); // its backing store now, not in the frame that first draws it
+        this.startMap();
+        this.drawMapNow();
+      }
+    });
+    this.details = details;
+    const row = el("div", { class: "button-row" });
+    this.quantity = el("select", { id: id("map-q"), "data-models-quantity": "" });
+    for (const q of ["l", "h", "t", "xAs"]) this.quantity.append(el("option", { value: q }, t(`models.map.qname.${q}`)));
+    this.quantity.value = "xAs";
+    this.model = el("select", { id: id("map-m"), "data-models-model": "" });
+    row.append(el("label", { for: id("map-q") }, t("models.map.quantity")), this.quantity, el("label", { for: id("map-m") }, t("models.map.model")), this.model);
+    this.fillModels();
+    this.quantity.addEventListener("change", () => {
+      this.fillModels();
+      this.drawMapNow();
+    });
+    this.model.addEventListener("change", () => this.drawMapNow());
+    this.progress = el("progress", { max: "100", value: "0", "aria-labelledby": id("map-status") });
+    this.status = el("p", { class: "hint", id: id("map-status"), "data-models-map-status": "" });
+    this.canvas = el("canvas", { role: "img", "aria-labelledby": id("map-h"), "aria-describedby": id("map-desc"), "data-models-map-canvas": "" });
+    this.desc = el("p", { id: id("map-desc"), class: "hint", "data-models-map-desc": "" });
+    const legend = el("ul", { class: "models-legend" });
+    const key = (cls, words) => {
+      const li = el("li");
+      li.append(el("span", { class: cls }), document.createTextNode(this.text.num(words)));
+      legend.append(li);
+    };
+    BANDS.forEach((_, i) => key(`b${i}`, t(`models.map.band.${i}`)));
+    key("broken", t("models.map.broken"));
+    key("contour", t("models.map.contours"));
+    key("claim", t("models.map.claim"));
+    key("launch", t("models.map.launch"));
+    fig.append(row, this.progress, this.status, this.canvas, legend, this.desc);
+    return details;
+  }
+
+  /** The model select: the models that give the chosen quantity (on the map once it is computed). */
+  fillModels() {
+    const q = this.quantity.value;
+    const keep = this.model.value;
+    const ax = this.map.axes;
+    const ready = ax && this.map.done === this.map.cells;
+    const gives = this.list.filter(({ key }) => (ready
+      ? this.map.gives(ax.models.indexOf(key), ax.quantities.indexOf(q))
+      : (this.groundGives?.[key] ?? []).includes(q)));
+    this.model.replaceChildren(...gives.map(({ key }) => el("option", { value: key }, this.t(`model.${key}`))));
+    if (gives.some(({ key }) => key === keep)) this.model.value = keep;
+  }
+
+  /** The rows for the current launch, the overlay and the map's mark. */
+  async refresh() {
+    if (this.root.hidden) return;
+    const r = this.inst.result;
+    const vacuum = !r || Boolean(r.vacuum);
+    this.noair.hidden = !vacuum;
+    for (const e of this.root.querySelectorAll("[data-models-table], [data-models-overlay]")) e.hidden = vacuum;
+    if (vacuum) {
+      this.estimates = null;
+      this.drawOverlay();
+      return;
+    }
+    const params = r.params;
+    let est;
+    try {
+      est = await estimates(params);
+    } catch (e) {
+      this.status.textContent = String((e && e.message) || e);
+      return;
+    }
+    if (this.inst.result !== r) return; // a newer launch is on its way
+    this.estimates = est;
+    this.params = params;
+    if (!this.groundGives) {
+      // Which models give L and T (from the ground): the first launch's, at h0 = 0.
+      const ground = params.h0 > 0 ? await estimates({ ...params, h0: 0 }) : est;
+      this.groundGives = Object.fromEntries(Object.entries(ground).map(([k, v]) => [k, [...Object.keys(v), ...v.breaks]]));
+      this.fillModels();
+    }
+    this.fillRows(r, est);
+    this.heightNote.hidden = !(params.h0 > 0);
+    this.groundNote.hidden = !(params.h0 > 0);
+    this.scheduleDraw();
+    this.drawMapNow();
+  }
+
+  fillRows(r, est) {
+    const { t, text } = this;
+    for (const [q, path, fmt] of COLUMNS) {
+      const cell = this.root.querySelector(`[data-models-exact="${path}"]`);
+      cell.textContent = text.num(fmt(getPath(r, path)));
+    }
+    for (const { key } of this.list) {
+      const e = est[key] || { claimed: true, breaks: [] };
+      const claimed = this.root.querySelector(`[data-readout="models.${key}.claimed"]`);
+      claimed.textContent = t(e.claimed ? "models.claimed" : "models.unclaimed", { claim: t(`model.${key}.claim`) });
+      claimed.classList.toggle("invalid", !e.claimed);
+      for (const [q, path, fmt] of COLUMNS) {
+        const v = e[q];
+        const exact = getPath(r, path);
+        const value = this.root.querySelector(`[data-readout="models.${key}.${q}"]`);
+        const err = this.root.querySelector(`[data-readout="models.${key}.${q}.error"]`);
+        value.textContent = text.num(fmt(v));
+        const broken = (e.breaks || []).includes(q);
+        err.parentElement.classList.toggle("num", !broken); // words wrap, numbers do not
+        err.parentElement.classList.toggle("invalid", broken);
+        const rel = isNum(v) && isNum(exact) && exact !== 0 ? (100 * (v - exact)) / Math.abs(exact) : NaN;
+        err.textContent = broken ? t("models.breaks") : isNum(rel) ? t("models.error", { e: text.num(fmtPercent(rel)) }) : "";
+      }
+    }
+  }
+
+  scheduleDraw() {
+    if (this.raf) return;
+    this.raf = requestAnimationFrame(() => {
+      this.raf = 0;
+      this.drawOverlay();
+    });
+  }
+
+  /** The chosen model's y(x) on the trajectory chart's overlay, with its key; nothing while the panel is closed. */
+  async drawOverlay() {
+    const main = this.scope.$('canvas[data-chart="trajectory"]');
+    if (!main || this.scope.destroyed) return;
+    const key = this.overlay;
+    const show = key && !this.root.hidden && this.params && this.estimates;
+    let pts = [];
+    if (show) {
+      try {
+        pts = await modelPath(this.params, key, PATH_POINTS);
+      } catch {
+        pts = [];
+      }
+    }
+    const o = overlayOf(main, "models");
+    o.dataset.model = show ? key : "";
+    const map = show && pts.length >= 4 && frameMap(this.inst.widget);
+    if (!map) return;
+    const ctx = o.getContext("2d");
+    const s = window.devicePixelRatio || 1;
+    const dark = matchMedia("(prefers-color-scheme: dark)").matches;
+    const style = PATH_STYLES[this.paths.indexOf(key) % PATH_STYLES.length];
+    const colour = dark ? style.dark : style.light;
+    const [l, t, r, b] = map.plot;
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(l, t, r - l, b - t);
+    ctx.clip();
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = 2.5 * s;
+    ctx.setLineDash(style.dash.map((v) => v * s));
+    ctx.beginPath();
+    for (let i = 0; i < pts.length; i += 2) {
+      const x = map.px(pts[i]);
+      const y = map.py(pts[i + 1]);
+      if (i === 0) ctx.moveTo(x, y);
+      else ctx.lineTo(x, y);
+    }
+    ctx.stroke();
+    // Its key: a stroke of its style and its name, in the plot's lower left corner, a line
+    // above the lab's (js/lab-charts.js), on a backing so that it reads over any curve.
+    const font = 13 * s;
+    ctx.font = `${font}px sans-serif`;
+    const name = this.t("models.key", { model: this.t(`model.${key}`) });
+    const x = l + 10 * s;
+    const y = b - 10 * s - 1.6 * font;
+    const w = 30 * s + ctx.measureText(name).width;
+    ctx.setLineDash([]);
+    ctx.fillStyle = getComputedStyle(main.parentElement).getPropertyValue("--pw-surface") || (dark ? "#1e232a" : "#fff");
+    ctx.globalAlpha = 0.85;
+    ctx.fillRect(x - 4 * s, y - font, w + 8 * s, font * 1.4);
+    ctx.globalAlpha = 1;
+    ctx.setLineDash(style.dash.map((v) => v * s));
+    ctx.beginPath();
+    ctx.moveTo(x, y - font / 3);
+    ctx.lineTo(x + 22 * s, y - font / 3);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.fillStyle = colour;
+    ctx.fillText(name, x + 28 * s, y);
+    ctx.restore();
+  }
+
+  /** Starts the map's computation once (in slices: js/models-map.js), then draws it. */
+  startMap() {
+    if (this.map.running) return;
+    const started = performance.now();
+    this.status.textContent = this.t("models.map.computing", { p: "0" });
+    this.map.compute((done, total) => {
+      const p = Math.floor((100 * done) / total);
+      this.progress.value = p;
+      this.status.textContent = this.t("models.map.computing", { p: String(p) });
+    }).then(async () => {
+      this.progress.hidden = true;
+      await new Promise((resolve) => requestAnimationFrame(resolve)); // the last slice's frame first
+      const said = this.text.num(this.t("models.map.done", { n: String(this.map.cells), s: ((performance.now() - started) / 1000).toFixed(1) }));
+      this.status.textContent = said;
+      this.fillModels();
+      await new Promise((resolve) => requestAnimationFrame(resolve));
+      await this.drawMapNow();
+      this.root.dataset.mapReady = "";
+      this.live.textContent = said;
+    }, (e) => {
+      this.status.textContent = String((e && e.message) || e);
+    });
+  }
+
+  /** The map drawn now, its text alternative in the next task (each well inside a frame). */
+  async drawMapNow() {
+    const map = this.map;
+    if (this.root.hidden || !this.details.open || !map.axes || map.done < map.cells) return;
+    const m = map.axes.models.indexOf(this.model.value);
+    const q = map.axes.quantities.indexOf(this.quantity.value);
+    if (m < 0 || q < 0) return;
+    const p = this.params;
+    const launch = p && p.k > 0 ? { ratio: p.v0 * Math.sqrt(p.k), theta0: p.theta0 } : null;
+    const { t, text } = this;
+    drawMap(this.canvas, map, m, q, launch, { x: t("models.map.x"), y: t("models.map.y"), num: (s) => text.num(s) });
+    const drawn = `${this.model.value} ${this.quantity.value}`;
+    this.drawn = drawn;
+    this.canvas.dataset.model = this.model.value;
+    this.canvas.dataset.quantity = this.quantity.value;
+    await nextTask();
+    if (this.drawn !== drawn) return; // another map was chosen meanwhile
+    const s = map.summary(m, q);
+    const { ratios, angles } = map.axes;
+    const n = ratios.length;
+    const pc = (x) => (100 * x).toFixed(1);
+    const here = launch ? map.cellAt(launch.ratio, launch.theta0) : -1;
+    const code = here >= 0 ? map.code(here, m, q) : -1;
+    this.desc.textContent = text.num(t("models.map.desc", {
+      q: t(`models.map.qname.${this.quantity.value}`), model: t(`model.${this.model.value}`),
+      rmin: fmtSigDigits(ratios[0], 2), rmax: fmtSigDigits(ratios[n - 1], 3), amin: String(angles[0]), amax: String(angles[angles.length - 1]),
+      p01: pc(s.within[0]), p1: pc(s.within[1]), p5: pc(s.within[2]), pb: pc(s.broken),
+      worst: (100 * s.worst.e).toFixed(3), wr: fmtSigDigits(ratios[s.worst.c % n], 3), wa: String(angles[Math.floor(s.worst.c / n)]),
+      lr: launch ? fmtSigDigits(launch.ratio, 3) : "—", la: launch ? String(launch.theta0) : "—",
+      here: code >= 0 ? t("models.map.here", { e: (100 * code).toFixed(3) }) : code === -2 ? t("models.map.here.broken") : t("models.map.here.none"),
+    }));
+    this.desc.dataset.map = drawn;
+  }
+}
