@@ -53,8 +53,10 @@
 //! its own L). docs/physics.md, "The literature's models side by side".
 //! `models` is in every native result (`examples/solve`) and in a wasm built
 //! with the `models` feature; the default page's module leaves it out (it
-//! would add 3,137 B gzipped to a page at its budget), so the page's
-//! `solve()` has no `models` until an on-demand module serves them.
+//! would add 3,137 B gzipped to a page at its budget): the page's `solve()`
+//! (`www/widget.js`) adds it from the on-demand module (`lab/`'s `models()`,
+//! the same [`Estimates`]), with air only, as here (not in the self-contained
+//! builds, which carry no on-demand module).
 
 use crate::physics::analytic::Coefficients;
 use crate::physics::approx::{Estimate, MODELS};

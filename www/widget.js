@@ -18,12 +18,13 @@ import { CHARTS, DEFAULTS, FLAGS, PARAM_NAMES, validateCharts, validateParams } 
 import { ownCopy } from "./js/own.js";
 import { english } from "./js/text.js";
 import { isTrap, loadWasm, restartWasm } from "./js/wasm.js";
+import { modelsOf } from "./js/when-used.js";
 
 /**
  * solve(params) -> Promise of the solve() object (the schema of src/solution.rs): the
  * three models of one launch, no drawing, and with air `models.<name>`, the literature's
- * models (from the on-demand module, js/models.js, loaded on the first call). Rejects
- * with the typed errors of the wasm.
+ * models (from the on-demand module, js/models.js, loaded on the first call; not in the
+ * self-contained builds, which carry no such module). Rejects with the typed errors of the wasm.
  */
 export async function solve(params) {
   // Read in plain JS first: a caller's exception is a typed `bad-input` error, never a trap.
@@ -38,7 +39,13 @@ export async function solve(params) {
     restartWasm(wasm, english).catch(() => {});
     throw Object.assign(new Error(english.t("error.solve.restarted")), { param: "solve", reason: "restarted" });
   }
-  if (r.model === "drag") r.models = await import("./js/models.js").then((m) => m.estimates(r.params));
+  if (r.model === "drag") {
+    try {
+      r.models = await modelsOf(r.params);
+    } catch (e) {
+      if (!e || e.reason !== "unavailable") throw e; // a self-contained build has no on-demand module, so no models
+    }
+  }
   return r;
 }
 

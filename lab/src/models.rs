@@ -121,29 +121,35 @@ pub fn map_axes(n_ratio: u32, n_angle: u32) -> Result<JsValue, JsValue> {
     Ok(o)
 }
 
-/// `mapCells(nRatio, nAngle, start, count)`: cells `start..start + count` of the map
+/// `mapCells(nRatio, nAngle, start, out)`: fills `out` (a Float64Array, written in place:
+/// no new array a call) with the cells from `start` on, as many as fit in it, of the map
 /// in column order (cell `i * nAngle + j` is column i, V0√k, and row j, θ0: along a
 /// column a cell costs about what its neighbour does, so that the page can size its
-/// slices by the last one), each as `MODELS.len()` groups of
-/// [`Quantity::ALL`]'s relative errors against the exact model (>= 0; -1 where the model
-/// does not give the quantity, -2 where its formula breaks) followed by 1 if the cell is
-/// inside the model's claim, else 0. Never NaN: a cell outside the domain is all -1.
+/// calls by the last one), each as `MODELS.len()` groups of [`Quantity::ALL`]'s relative
+/// errors against the exact model (>= 0; -1 where the model does not give the quantity,
+/// -2 where its formula breaks) followed by 1 if the cell is inside the model's claim,
+/// else 0. Never NaN: a cell outside the domain is all -1. Returns the cells written.
 #[wasm_bindgen(js_name = mapCells)]
-pub fn map_cells(n_ratio: u32, n_angle: u32, start: u32, count: u32) -> Vec<f64> {
+pub fn map_cells(n_ratio: u32, n_angle: u32, start: u32, out: &mut [f64]) -> u32 {
     let (n, m) = (n_ratio.max(2) as usize, n_angle.max(2) as usize);
     let ratios = map::axis(n, RATIO_RANGE, true);
     let angles = map::axis(m, THETA0_RANGE, false);
-    let end = (start as usize + count as usize).min(n * m);
-    let mut out =
-        Vec::with_capacity((end.saturating_sub(start as usize)) * MODELS.len() * PER_MODEL);
-    for c in start as usize..end {
+    let stride = MODELS.len() * PER_MODEL;
+    let mut written = 0;
+    for (c, slot) in (start as usize..n * m).zip(out.chunks_exact_mut(stride)) {
+        written += 1;
         let Some(cell) = map::cell(ratios[c / m], angles[c % m]) else {
-            out.extend(std::iter::repeat_n(NONE, MODELS.len() * PER_MODEL));
+            slot.fill(NONE);
             continue;
         };
-        for (k, e) in cell.models.iter().enumerate() {
-            for q in Quantity::ALL {
-                out.push(if e.breaks.contains(&q) {
+        for ((k, e), group) in cell
+            .models
+            .iter()
+            .enumerate()
+            .zip(slot.chunks_exact_mut(PER_MODEL))
+        {
+            for (q, v) in Quantity::ALL.into_iter().zip(group.iter_mut()) {
+                *v = if e.breaks.contains(&q) {
                     BREAKS
                 } else {
                     match cell.error(k, q) {
@@ -151,10 +157,10 @@ pub fn map_cells(n_ratio: u32, n_angle: u32, start: u32, count: u32) -> Vec<f64>
                         Some(_) => BREAKS,
                         None => NONE,
                     }
-                });
+                };
             }
-            out.push(if e.claimed { 1.0 } else { 0.0 });
+            group[PER_MODEL - 1] = if e.claimed { 1.0 } else { 0.0 };
         }
     }
-    out
+    written
 }

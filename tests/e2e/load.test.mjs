@@ -180,7 +180,10 @@ test("widget.js imported by a page script is the page's own code: no second copy
     const r = await solve({ v0: 120, theta0: 45, k: 0.000625, g: 9.81 });
     return { added: files().filter((f) => !before.has(f)).sort(), x: r.asymptote.analytic.toFixed(1) };
   });
-  // dist/: widget.js re-exports js/widget.js, whose code is the page's shared chunk.
-  const expected = (await page.$('head link[href="js/page.js"]')) ? ["js/widget.js", "widget.js"] : [];
+  // dist/: widget.js re-exports js/widget.js, whose code is the page's shared chunk. And
+  // solve()'s `models` come from the on-demand module, loaded on this first call: the
+  // models' and the lab's single modules (as the models panel loads them) and the lab's wasm.
+  const onDemand = ["pkg/projectile_lab.js", "pkg/projectile_lab_bg.wasm"];
+  const expected = (await page.$('head link[href="js/page.js"]')) ? ["js/lab.js", "js/models.js", "js/widget.js", ...onDemand, "widget.js"] : onDemand;
   assert.deepEqual(got, { added: expected, x: "293.9" });
 }));

@@ -91,15 +91,18 @@ test("the overlay control, a labelled radio group on the keyboard, draws each mo
   const chudinov = await overlayInk(page);
   const hashChudinov = await overlayHash(page);
   assert.ok(chudinov > 500, `Chudinov 2014's path: ${chudinov} pixels`);
-  // Its key, in the plot's lower left corner: ink in the box it is drawn on, in its colour.
-  const key = await page.evaluate(() => {
+  // In its own colour (#a8327a on the light chart), and named by its key below the chart.
+  const own = await page.evaluate(() => {
     const c = document.querySelector('canvas[data-overlay="models"]');
-    const d = c.getContext("2d").getImageData(0, Math.floor(c.height * 0.6), Math.floor(c.width * 0.5), Math.floor(c.height * 0.4)).data;
-    let orange = 0;
-    for (let i = 0; i < d.length; i += 4) if (d[i + 3] > 200 && d[i] > 150 && d[i + 1] < 110 && d[i + 2] < 60) orange++;
-    return orange;
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i + 3] > 200 && Math.abs(d[i] - 0xa8) < 24 && Math.abs(d[i + 1] - 0x32) < 24 && Math.abs(d[i + 2] - 0x7a) < 24) n++;
+    return n;
   });
-  assert.ok(key > 100, `the key's stroke and name in the path's colour: ${key} pixels`);
+  assert.ok(own > 300, `the path in its colour: ${own} pixels`);
+  const key = page.locator('[data-figure="trajectory"] [data-models-key]');
+  assert.equal(await key.textContent(), "Chudinov 2014, y(x)");
+  assert.ok(await key.isVisible());
   await page.keyboard.press("ArrowRight");
   await page.waitForFunction(() => document.querySelector('canvas[data-overlay="models"]')?.dataset.model === "warburton2010");
   await page.waitForFunction((h) => {
@@ -110,6 +113,7 @@ test("the overlay control, a labelled radio group on the keyboard, draws each mo
     return x !== h && d.some((v, i) => i % 4 === 3 && v > 0);
   }, hashChudinov);
   assert.ok(await overlayInk(page) > 500, "Warburton et al.'s path");
+  assert.equal(await key.textContent(), "Warburton et al. 2010, y(x)");
   // A new launch moves the path; closing the panel clears it.
   const before = await overlayHash(page);
   await page.fill('input[name="theta0"][type="text"]', "20");
@@ -124,6 +128,7 @@ test("the overlay control, a labelled radio group on the keyboard, draws each mo
   await page.click('[data-action="models"]');
   await page.waitForFunction(() => document.querySelector("[data-models]").hidden);
   assert.equal(await overlayInk(page), 0, "closed: the overlay is cleared");
+  assert.equal(await key.isVisible(), false, "and its key");
 }));
 
 test("the rows give every model's value and error against exact as the native solve prints them", () => withPage(env, { path: LAUNCH_40.path }, async ({ page }) => {
@@ -201,9 +206,12 @@ function longTasks(trace, limit) {
   const main = new Set(events.filter((e) => e.name === "thread_name" && e.args?.name === "CrRendererMain").map((e) => `${e.pid}:${e.tid}`));
   const tasks = events.filter((e) => e.name === "RunTask" && e.ph === "X" && main.has(`${e.pid}:${e.tid}`));
   const cpu = (e) => (e.tdur ?? e.dur) / 1000;
+  // What a long task did: its longest inner events on the same thread.
+  const inside = (t) => events.filter((e) => e.ph === "X" && e.pid === t.pid && e.tid === t.tid && e !== t && e.ts >= t.ts && e.ts + e.dur <= t.ts + t.dur && e.dur > 1000)
+    .sort((a, b) => b.dur - a.dur).slice(0, 4).map((e) => `${e.name} ${(e.dur / 1000).toFixed(1)}`).join(", ");
   return {
     count: tasks.length,
-    long: tasks.filter((e) => cpu(e) > limit).map((e) => `${cpu(e).toFixed(1)} ms`),
+    long: tasks.filter((e) => cpu(e) > limit).map((e) => `${cpu(e).toFixed(1)} ms (${(e.dur / 1000).toFixed(1)} ms wall: ${inside(e)})`),
     worst: Math.max(0, ...tasks.map(cpu)),
     wall: Math.max(0, ...tasks.map((e) => e.dur / 1000)),
   };

@@ -136,3 +136,11 @@ test("language-neutral math (the working panel's symbols) renders with the same 
   assert.equal(mathHtml("*b*_{3} = √(−1 − 4*b*_{1}*b*_{2})"), "<i>b</i><sub>3</sub> = √(−1 − 4<i>b</i><sub>1</sub><i>b</i><sub>2</sub>)");
   assert.equal(mathHtml("<x> & *y*"), "&lt;x&gt; &amp; <i>y</i>");
 });
+
+test("every model of physics::approx (its key()) has its name and claim in the models' catalog", () => {
+  const dir = join(ROOT, "src/physics/approx");
+  const keys = readdirSync(dir).filter((f) => f.endsWith(".rs")).flatMap((f) =>
+    [...readFileSync(join(dir, f), "utf8").matchAll(/fn key\(&self\) -> &'static str \{\s*"(\w+)"/g)].map((m) => m[1]));
+  assert.ok(keys.length >= 5, `found ${keys}`);
+  assert.deepEqual(keys.flatMap((k) => [`model.${k}`, `model.${k}.claim`]).filter((k) => !(k in modelsEn)), []);
+});

@@ -11,7 +11,7 @@ import { cellSource, mapAxes } from "./models.js";
 /** The figures' grid (examples/figures.rs MAP_RATIOS × MAP_ANGLES): the same cells, the same worst case. */
 export const GRID = { ratios: 64, angles: 90 };
 /** A slice's budget, ms: a frame is 16 ms, and drawing needs its share. */
-const SLICE_MS = 5;
+const SLICE_MS = 4;
 /** A call's budget, ms: a slice stops when the next call would pass SLICE_MS. */
 const CHUNK_MS = 1;
 /** The bands' upper edges and colours (viridis, yellow = small error), as chart::figures::maps BANDS. */
@@ -63,12 +63,12 @@ export class ErrorMap {
         const start = performance.now();
         let now = start;
         do {
-          const part = cells(this.done, chunk);
+          const n = Math.min(chunk, this.cells - this.done);
+          const wrote = cells(this.done, this.data.subarray(this.done * stride, (this.done + n) * stride));
           const t = performance.now();
-          perCell = Math.max((t - now) / chunk, 0.7 * perCell);
+          perCell = Math.max((t - now) / n, 0.7 * perCell);
           now = t;
-          this.data.set(part, this.done * stride);
-          this.done += part.length / stride;
+          this.done += wrote || n;
           chunk = Math.max(1, Math.min(2 * chunk, Math.floor(CHUNK_MS / Math.max(perCell, 0.005))));
         } while (this.done < this.cells && now - start + chunk * perCell < SLICE_MS);
         this.ms += now - start;
@@ -138,10 +138,6 @@ function band(e) {
   return BANDS.findIndex(([edge]) => e <= edge);
 }
 
-/**
- * Draws model `m`'s map of quantity `q` on `canvas`: cells, contours, the claim's edge and
- * the launch (V0√k, θ0) as a ring and cross; `words` names the axes.
- */
 /** Sizes the map's canvas to its width (a backing store only for a new size: setting width clears it, and costs); the pixel ratio. */
 export function sizeMap(canvas) {
   const s = window.devicePixelRatio || 1;
@@ -153,10 +149,31 @@ export function sizeMap(canvas) {
   return s;
 }
 
-export function drawMap(canvas, map, m, q, launch, words) {
+const drawing = new WeakMap(); // canvas -> {off: its offscreen twin, seq: the latest drawing}
+
+/**
+ * Draws model `m`'s map of quantity `q` on `canvas`: cells, contours, the claim's edge and
+ * the launch (V0√k, θ0) as a ring and cross; `words` names the axes. In phases, each its
+ * own task and rasterised there, on an offscreen twin that is then copied in one step, so
+ * that no frame waits for the whole drawing (and none shows half of it). Resolves to false
+ * if a later drawing of the same canvas took over.
+ */
+export async function drawMap(canvas, map, m, q, launch, words) {
   const s = sizeMap(canvas);
-  const ctx = canvas.getContext("2d");
-  const css = getComputedStyle(canvas);
+  let d = drawing.get(canvas);
+  if (!d) drawing.set(canvas, (d = { off: document.createElement("canvas"), seq: 0 }));
+  const seq = ++d.seq;
+  const off = d.off;
+  if (off.width !== canvas.width) off.width = canvas.width;
+  if (off.height !== canvas.height) off.height = canvas.height;
+  const ctx = off.getContext("2d");
+  // The end of a phase: its pixels now (reading one forces the raster), then a new task.
+  const phase = async () => {
+    ctx.getImageData(0, 0, 1, 1);
+    await nextTask();
+    return d.seq === seq;
+  };
+  const css = getComputedStyle(canvas); // the twin has no style: the canvas's own colours
   const ink = css.color || "#000";
   const paper = css.backgroundColor || "#fff";
   const font = 12 * s;
@@ -197,31 +214,32 @@ export function drawMap(canvas, map, m, q, launch, words) {
       ctx.fillRect(x0, y0, x1 - x0, y1 - y0);
     }
   }
-  // Edges between cells where `side` differs, each drawn with a halo so that it shows on every band.
+  // Edges between cells where `side` differs, as one path (no arrays: nothing for the
+  // collector), stroked twice: a halo, then the line, so that it shows on every band.
   const edges = (side) => {
-    const segs = [];
+    ctx.beginPath();
     for (let j = 0; j < rows; j++) {
       for (let i = 0; i < n; i++) {
         const a = side(j * n + i);
         if (a === null) continue;
         if (i + 1 < n) {
           const b = side(j * n + i + 1);
-          if (b !== null && b !== a) segs.push([X(lx0 + (i + 0.5) * dx), Y(angles[j] - dy / 2), X(lx0 + (i + 0.5) * dx), Y(angles[j] + dy / 2)]);
+          if (b !== null && b !== a) {
+            ctx.moveTo(X(lx0 + (i + 0.5) * dx), Y(angles[j] - dy / 2));
+            ctx.lineTo(X(lx0 + (i + 0.5) * dx), Y(angles[j] + dy / 2));
+          }
         }
         if (j + 1 < rows) {
           const b = side((j + 1) * n + i);
-          if (b !== null && b !== a) segs.push([X(lx0 + (i - 0.5) * dx), Y(angles[j] + dy / 2), X(lx0 + (i + 0.5) * dx), Y(angles[j] + dy / 2)]);
+          if (b !== null && b !== a) {
+            ctx.moveTo(X(lx0 + (i - 0.5) * dx), Y(angles[j] + dy / 2));
+            ctx.lineTo(X(lx0 + (i + 0.5) * dx), Y(angles[j] + dy / 2));
+          }
         }
       }
     }
-    return segs;
   };
-  const stroke = (segs, colour, w, dash = []) => {
-    ctx.beginPath();
-    for (const [a, b, c, d] of segs) {
-      ctx.moveTo(a, b);
-      ctx.lineTo(c, d);
-    }
+  const stroke = (colour, w, dash = []) => {
     ctx.setLineDash(dash.map((v) => v * s));
     ctx.lineCap = "round";
     ctx.strokeStyle = paper;
@@ -232,13 +250,17 @@ export function drawMap(canvas, map, m, q, launch, words) {
     ctx.stroke();
     ctx.setLineDash([]);
   };
+  if (!(await phase())) return false;
   for (const [level, w] of CONTOURS) {
-    stroke(edges((c) => {
+    edges((c) => {
       const e = codes[c];
       return e === -2 ? false : e < 0 ? null : e <= level;
-    }), ink, w);
+    });
+    stroke(ink, w);
+    if (!(await phase())) return false;
   }
-  stroke(edges((c) => claimed[c] === 1), CLAIM, 2.5, [6, 4]);
+  edges((c) => claimed[c] === 1);
+  stroke(CLAIM, 2.5, [6, 4]);
   // Axes: θ0 every 15°, V0√k at the powers of ten.
   ctx.strokeStyle = ink;
   ctx.fillStyle = ink;
@@ -282,4 +304,9 @@ export function drawMap(canvas, map, m, q, launch, words) {
       }
     }
   }
+  if (!(await phase())) return false;
+  const out = canvas.getContext("2d");
+  out.clearRect(0, 0, canvas.width, canvas.height);
+  out.drawImage(off, 0, 0);
+  return true;
 }

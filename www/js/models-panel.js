@@ -28,12 +28,8 @@ const COLUMNS = [
   ["xAs", "asymptote.exact", fmtMeasure],
   ["bestTheta0", "optimum.exact.theta0", fmtAngle],
 ];
-/** Each path's own colour and dash on the trajectory chart (light, dark): Okabe–Ito, 4.5:1 or more on the chart. */
-const PATH_STYLES = [
-  { light: "#b34700", dark: "#ff9e5e", dash: [9, 4] },
-  { light: "#0060a0", dark: "#7cc4f0", dash: [2, 3] },
-  { light: "#8a3b78", dark: "#e59ad3", dash: [12, 3, 2, 3] },
-];
+/** Each path's own dash on the trajectory chart; its colour is its key's (CSS below: light and dark). */
+const PATH_DASHES = [[9, 4], [2, 3], [12, 3, 2, 3]];
 const PATH_POINTS = 240;
 
 const CSS = `.pw .models{border:1px solid currentColor;border-radius:6px;padding:.75rem;margin:0 0 1rem}
@@ -41,7 +37,7 @@ const CSS = `.pw .models{border:1px solid currentColor;border-radius:6px;padding
 .pw .models fieldset label{margin-right:1rem;white-space:nowrap}
 .pw .models td .sub-label,.pw .models th .sub-label{display:block}
 .pw .models td.invalid,.pw .models .invalid{white-space:normal}
-.pw .models-map figure{margin:.5rem 0 0}
+.pw .models-map figure{margin:.5rem 0 0;contain:layout paint}
 .pw .models-map canvas{display:block;width:100%;background:var(--pw-surface,#fff);color:var(--pw-text,#000)}
 .pw .models-map label{margin-right:.5rem}
 .pw .models-map select{margin-right:1rem}
@@ -51,7 +47,13 @@ ${BANDS.map(([, c], i) => `.pw .models-legend .b${i}{background:${c}}`).join("\n
 .pw .models-legend .broken{background:${BROKEN}}
 .pw .models-legend .contour{border:0;border-top:2px solid currentColor;height:0;vertical-align:.25em}
 .pw .models-legend .claim{border:0;border-top:2.5px dashed ${CLAIM};height:0;vertical-align:.25em}
-.pw .models-legend .launch{border:2px solid currentColor;border-radius:50%;width:.8em;height:.8em}`;
+.pw .models-legend .launch{border:2px solid currentColor;border-radius:50%;width:.8em;height:.8em}
+.pw .models-key{margin:.25rem 0 0}
+.pw .models-key span{display:inline-block;width:2.2em;border-top:3px dashed;vertical-align:middle;margin-right:.4em}
+.pw .models-key .p0{border-top-color:#a8327a}
+.pw .models-key .p1{border-top-color:#5a3fa0;border-top-style:dotted}
+.pw .models-key .p2{border-top-color:#0f6b5f;border-top-style:dashed}
+@media (prefers-color-scheme: dark){.pw .models-key .p0{border-top-color:#f28ac8}.pw .models-key .p1{border-top-color:#b9a3f0}.pw .models-key .p2{border-top-color:#5fd3c0}}`;
 
 const panels = new WeakMap();
 
@@ -309,6 +311,7 @@ class ModelsPanel {
     if (!main || this.scope.destroyed) return;
     const key = this.overlay;
     const show = key && !this.root.hidden && this.params && this.estimates;
+    const seq = (this.seq = (this.seq || 0) + 1);
     let pts = [];
     if (show) {
       try {
@@ -317,15 +320,23 @@ class ModelsPanel {
         pts = [];
       }
     }
+    if (seq !== this.seq) return; // a later drawing is on its way
     const o = overlayOf(main, "models");
     o.dataset.model = show ? key : "";
+    // Its key, the chart's legend line for it, below the chart: its stroke and its name.
+    const n = this.paths.indexOf(key) % PATH_DASHES.length;
+    let legend = this.scope.$("[data-models-key]");
+    if (!legend) {
+      legend = el("p", { class: "models-key hint", "data-models-key": "" });
+      main.parentElement.after(legend);
+    }
+    legend.hidden = !show;
+    if (show) legend.replaceChildren(el("span", { class: `p${n}` }), document.createTextNode(this.t("models.key", { model: this.t(`model.${key}`) })));
     const map = show && pts.length >= 4 && frameMap(this.inst.widget);
     if (!map) return;
     const ctx = o.getContext("2d");
     const s = window.devicePixelRatio || 1;
-    const dark = matchMedia("(prefers-color-scheme: dark)").matches;
-    const style = PATH_STYLES[this.paths.indexOf(key) % PATH_STYLES.length];
-    const colour = dark ? style.dark : style.light;
+    const colour = getComputedStyle(legend.firstChild).borderTopColor;
     const [l, t, r, b] = map.plot;
     ctx.save();
     ctx.beginPath();
@@ -333,7 +344,7 @@ class ModelsPanel {
     ctx.clip();
     ctx.strokeStyle = colour;
     ctx.lineWidth = 2.5 * s;
-    ctx.setLineDash(style.dash.map((v) => v * s));
+    ctx.setLineDash(PATH_DASHES[n].map((v) => v * s));
     ctx.beginPath();
     for (let i = 0; i < pts.length; i += 2) {
       const x = map.px(pts[i]);
@@ -342,27 +353,6 @@ class ModelsPanel {
       else ctx.lineTo(x, y);
     }
     ctx.stroke();
-    // Its key: a stroke of its style and its name, in the plot's lower left corner, a line
-    // above the lab's (js/lab-charts.js), on a backing so that it reads over any curve.
-    const font = 13 * s;
-    ctx.font = `${font}px sans-serif`;
-    const name = this.t("models.key", { model: this.t(`model.${key}`) });
-    const x = l + 10 * s;
-    const y = b - 10 * s - 1.6 * font;
-    const w = 30 * s + ctx.measureText(name).width;
-    ctx.setLineDash([]);
-    ctx.fillStyle = getComputedStyle(main.parentElement).getPropertyValue("--pw-surface") || (dark ? "#1e232a" : "#fff");
-    ctx.globalAlpha = 0.85;
-    ctx.fillRect(x - 4 * s, y - font, w + 8 * s, font * 1.4);
-    ctx.globalAlpha = 1;
-    ctx.setLineDash(style.dash.map((v) => v * s));
-    ctx.beginPath();
-    ctx.moveTo(x, y - font / 3);
-    ctx.lineTo(x + 22 * s, y - font / 3);
-    ctx.stroke();
-    ctx.setLineDash([]);
-    ctx.fillStyle = colour;
-    ctx.fillText(name, x + 28 * s, y);
     ctx.restore();
   }
 
@@ -371,7 +361,12 @@ class ModelsPanel {
     if (this.map.running) return;
     const started = performance.now();
     this.status.textContent = this.t("models.map.computing", { p: "0" });
+    let shown = 0;
     this.map.compute((done, total) => {
+      // A few times a second: each change costs a frame its layout and paint.
+      const now = performance.now();
+      if (now - shown < 250) return;
+      shown = now;
       const p = Math.floor((100 * done) / total);
       this.progress.value = p;
       this.status.textContent = this.t("models.map.computing", { p: String(p) });
@@ -400,13 +395,14 @@ class ModelsPanel {
     const p = this.params;
     const launch = p && p.k > 0 ? { ratio: p.v0 * Math.sqrt(p.k), theta0: p.theta0 } : null;
     const { t, text } = this;
-    drawMap(this.canvas, map, m, q, launch, { x: t("models.map.x"), y: t("models.map.y"), num: (s) => text.num(s) });
     const drawn = `${this.model.value} ${this.quantity.value}`;
     this.drawn = drawn;
+    if (!(await drawMap(this.canvas, map, m, q, launch, { x: t("models.map.x"), y: t("models.map.y"), num: (s) => text.num(s) }))) return;
+    if (this.drawn !== drawn) return; // another map was chosen meanwhile
     this.canvas.dataset.model = this.model.value;
     this.canvas.dataset.quantity = this.quantity.value;
     await nextTask();
-    if (this.drawn !== drawn) return; // another map was chosen meanwhile
+    if (this.drawn !== drawn) return;
     const s = map.summary(m, q);
     const { ratios, angles } = map.axes;
     const n = ratios.length;

@@ -24,8 +24,11 @@ export async function mapAxes(nRatio, nAngle) {
   return (await loadLab()).mapAxes(nRatio, nAngle);
 }
 
-/** The map's cells, synchronously once loaded: (start, count) -> Float64Array (lab/src/models.rs, mapCells). */
+/**
+ * The map's cells, synchronously once loaded: (start, out) fills the Float64Array `out` in
+ * place with the cells from `start` on and returns how many (lab/src/models.rs, mapCells).
+ */
 export async function cellSource(nRatio, nAngle) {
   const lab = await loadLab();
-  return (start, count) => lab.mapCells(nRatio, nAngle, start, count);
+  return (start, out) => lab.mapCells(nRatio, nAngle, start, out);
 }

@@ -104,3 +104,10 @@ export function wireLab(inst) {
   open(scope.$('[data-action="lab"]'), (b) => import("./lab-panel.js").then((m) => m.openLab(inst, b, validateParams)));
   open(scope.$('[data-action="models"]'), (b) => import("./models-panel.js").then((m) => m.openModels(inst, b)));
 }
+
+/**
+ * solve()'s `models` for the launch `params` (widget.js): the literature's models, from
+ * js/models.js on the on-demand module, loaded on the first call (a file of its own in
+ * dist/, as the panels', so that the page's solve() and the models panel share one).
+ */
+export const modelsOf = (params) => import("./models.js").then((m) => m.estimates(params));

@@ -32,16 +32,18 @@ const iife = transformSync(glue.replace("import.meta.url", "undefined"), { forma
 const scratch = mkdtempSync(join(tmpdir(), "pw-bundle-"));
 const factory = join(scratch, "glue-factory.js");
 writeFileSync(factory, `export function __PW_MAKE_GLUE__() {\n${iife}\nreturn glue;\n}\n`);
-// The lab (js/lab.js, js/lab-panel.js and their wasm module, loaded on first use) is not in
-// the self-contained builds, which carry one wasm inline: a stub takes its place, whose every
-// export rejects with reason "unavailable" (the page says so; docs/lab.md).
+// The lab and the literature's models (js/lab.js, js/lab-panel.js, js/models.js,
+// js/models-panel.js and their wasm module, loaded on first use) are not in the
+// self-contained builds, which carry one wasm inline: a stub takes their place, whose every
+// export rejects with reason "unavailable" (the page says so; docs/lab.md; solve() then has
+// no `models`).
 const noLab = {
   name: "no-lab",
   setup(b) {
-    b.onResolve({ filter: /(^|\/)lab(-panel)?\.js$/ }, () => ({ path: "no-lab", namespace: "no-lab" }));
+    b.onResolve({ filter: /(^|\/)(lab|models)(-panel)?\.js$/ }, () => ({ path: "no-lab", namespace: "no-lab" }));
     b.onLoad({ filter: /.*/, namespace: "no-lab" }, () => ({
-      contents: `const no = () => Promise.reject(Object.assign(new Error("The lab is not part of this self-contained build: it needs the full page (dist/index.html)."), { param: "lab", reason: "unavailable" }));
-export const openLab = no, fit = no, parseTable = no, sampleTable = no, loadLab = no;`,
+      contents: `const no = () => Promise.reject(Object.assign(new Error("The lab and the models are not part of this self-contained build: they need the full page (dist/index.html)."), { param: "lab", reason: "unavailable" }));
+export const openLab = no, fit = no, parseTable = no, sampleTable = no, loadLab = no, openModels = no, estimates = no;`,
       loader: "js",
     }));
   },
