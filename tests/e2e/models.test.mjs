@@ -177,6 +177,14 @@ test("'not valid here' outside a model's claim and where its formula breaks, val
   assert.doesNotMatch(await page.textContent("[data-models]"), /NaN|Infinity|undefined/);
 }));
 
+test("with no air the panel says there is nothing to approximate, and shows no rows, path or map", () => withPage(env, { path: "?ball=1&rho=0&g=1.62" }, async ({ page }) => {
+  await page.click('[data-action="models"]');
+  await page.waitForSelector("[data-models]:not([hidden])");
+  await page.waitForSelector("[data-models-noair]:not([hidden])");
+  for (const part of ["[data-models-table]", "[data-models-overlay]", "[data-models-map]"]) assert.equal(await page.isVisible(part), false, part);
+  assert.doesNotMatch(await page.textContent("[data-models]"), /NaN|Infinity|undefined/);
+}));
+
 test("the page's solve() returns models.<name> as the native solve does", () => withPage(env, { path: "" }, async ({ page }) => {
   const r = await page.evaluate(async (p) => (await import("./widget.js")).solve(p), LAUNCH_40.params);
   assert.deepEqual(Object.keys(r.models), Object.keys(LAUNCH_40.models));
@@ -212,6 +220,7 @@ function longTasks(trace, limit) {
   return {
     count: tasks.length,
     long: tasks.filter((e) => cpu(e) > limit).map((e) => `${cpu(e).toFixed(1)} ms (${(e.dur / 1000).toFixed(1)} ms wall: ${inside(e)})`),
+    top: [...tasks].sort((a, b) => cpu(b) - cpu(a)).slice(0, 3).map((e) => `${cpu(e).toFixed(1)} ms: ${inside(e) || "script"}`).join("; "),
     worst: Math.max(0, ...tasks.map(cpu)),
     wall: Math.max(0, ...tasks.map((e) => e.dur / 1000)),
   };
@@ -221,8 +230,8 @@ test("the map: computed in the page with no task over 16 ms, (11)'s x_as worst c
   await openModels(page);
   await env.browser.startTracing(page, { categories: ["devtools.timeline", "disabled-by-default-devtools.timeline"] });
   await openMap(page);
-  const { count, long, worst, wall } = longTasks(await env.browser.stopTracing(), 16);
-  console.log(`map: ${count} main-thread tasks, the longest ${worst.toFixed(1)} ms of thread time (${wall.toFixed(1)} ms of wall time); ${await page.textContent("[data-models-map-status]")}`);
+  const { count, long, worst, wall, top } = longTasks(await env.browser.stopTracing(), 16);
+  console.log(`map: ${count} main-thread tasks, the longest ${worst.toFixed(1)} ms of thread time (${wall.toFixed(1)} ms of wall time); ${await page.textContent("[data-models-map-status]")} The longest: ${top}`);
   assert.ok(count > 50, `the trace has the map's slices: ${count} tasks`);
   assert.deepEqual(long, [], "tasks over 16 ms while the map was computed and drawn");
   // The default map: (11)'s x_as, as in docs/physics.md's table: 1.683 % at θ0 = 0.5°, V0√k 0.3089.
@@ -231,7 +240,7 @@ test("the map: computed in the page with no task over 16 ms, (11)'s x_as worst c
   const desc = await page.textContent("[data-models-map-desc]");
   assert.match(desc, /Worst where it holds: 1\.683 % at V0√k 0\.309, θ0 0\.5°/);
   assert.match(desc, /within 1 % on 97\.7 %/);
-  assert.match(desc, /The current launch \(V0√k 3, θ0 45°\): 0\.\d{3} %/);
+  assert.match(desc, /The current launch \(V0√k 3, θ0 45°\), in its cell: 0\.\d{3} %/);
   // Drawn: the viridis bands, and the launch's ring (ink) near its place.
   const colours = await page.evaluate(() => {
     const c = document.querySelector("[data-models-map-canvas]");

@@ -42,7 +42,7 @@ export default {
   "models.map.contours": "Höhenlinien bei 0,1 %, 1 % und 5 %",
   "models.map.claim": "Grenze des Anspruchs",
   "models.map.launch": "der aktuelle Wurf",
-  "models.map.desc": "Relativer Fehler von {q} nach {model} gegen das exakte Modell, über V0√k von {rmin} bis {rmax} (logarithmisch) und θ0 von {amin}° bis {amax}°, vom Boden aus: innerhalb 0,1 % auf {p01} % der Karte, innerhalb 1 % auf {p1} %, innerhalb 5 % auf {p5} %; die Formel versagt auf {pb} %. Am schlechtesten, wo sie gilt: {worst} % bei V0√k {wr}, θ0 {wa}°. Der aktuelle Wurf (V0√k {lr}, θ0 {la}°): {here}.",
+  "models.map.desc": "Relativer Fehler von {q} nach {model} gegen das exakte Modell, über V0√k von {rmin} bis {rmax} (logarithmisch) und θ0 von {amin}° bis {amax}°, vom Boden aus: innerhalb 0,1 % auf {p01} % der Karte, innerhalb 1 % auf {p1} %, innerhalb 5 % auf {p5} %; die Formel versagt auf {pb} %. Am schlechtesten, wo sie gilt: {worst} % bei V0√k {wr}, θ0 {wa}°. Der aktuelle Wurf (V0√k {lr}, θ0 {la}°), in seiner Zelle: {here}.",
   "models.map.here": "{e} %",
   "models.map.here.none": "außerhalb der Karte",
   "models.map.here.broken": "die Formel versagt",

@@ -42,7 +42,7 @@ export default {
   "models.map.contours": "contours at 0.1 %, 1 % and 5 %",
   "models.map.claim": "edge of the claim",
   "models.map.launch": "the current launch",
-  "models.map.desc": "Relative error of {q} by {model} against the exact model, over V0√k from {rmin} to {rmax} (log scale) and θ0 from {amin}° to {amax}°, from the ground: within 0.1 % on {p01} % of the map, within 1 % on {p1} %, within 5 % on {p5} %; the formula breaks on {pb} %. Worst where it holds: {worst} % at V0√k {wr}, θ0 {wa}°. The current launch (V0√k {lr}, θ0 {la}°): {here}.",
+  "models.map.desc": "Relative error of {q} by {model} against the exact model, over V0√k from {rmin} to {rmax} (log scale) and θ0 from {amin}° to {amax}°, from the ground: within 0.1 % on {p01} % of the map, within 1 % on {p1} %, within 5 % on {p5} %; the formula breaks on {pb} %. Worst where it holds: {worst} % at V0√k {wr}, θ0 {wa}°. The current launch (V0√k {lr}, θ0 {la}°), in its cell: {here}.",
   "models.map.here": "{e} %",
   "models.map.here.none": "off the map",
   "models.map.here.broken": "the formula breaks",

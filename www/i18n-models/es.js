@@ -42,7 +42,7 @@ export default {
   "models.map.contours": "contornos en 0,1 %, 1 % y 5 %",
   "models.map.claim": "borde de la validez declarada",
   "models.map.launch": "el lanzamiento actual",
-  "models.map.desc": "Error relativo de {q} según {model} frente al modelo exacto, sobre V0√k de {rmin} a {rmax} (escala logarítmica) y θ0 de {amin}° a {amax}°, desde el suelo: dentro del 0,1 % en el {p01} % del mapa, del 1 % en el {p1} %, del 5 % en el {p5} %; la fórmula falla en el {pb} %. Peor donde vale: {worst} % en V0√k {wr}, θ0 {wa}°. El lanzamiento actual (V0√k {lr}, θ0 {la}°): {here}.",
+  "models.map.desc": "Error relativo de {q} según {model} frente al modelo exacto, sobre V0√k de {rmin} a {rmax} (escala logarítmica) y θ0 de {amin}° a {amax}°, desde el suelo: dentro del 0,1 % en el {p01} % del mapa, del 1 % en el {p1} %, del 5 % en el {p5} %; la fórmula falla en el {pb} %. Peor donde vale: {worst} % en V0√k {wr}, θ0 {wa}°. El lanzamiento actual (V0√k {lr}, θ0 {la}°), en su celda: {here}.",
   "models.map.here": "{e} %",
   "models.map.here.none": "fuera del mapa",
   "models.map.here.broken": "la fórmula falla",

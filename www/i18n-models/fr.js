@@ -42,7 +42,7 @@ export default {
   "models.map.contours": "contours à 0,1 %, 1 % et 5 %",
   "models.map.claim": "bord de la validité revendiquée",
   "models.map.launch": "le lancer actuel",
-  "models.map.desc": "Erreur relative de {q} par {model} face au modèle exact, sur V0√k de {rmin} à {rmax} (échelle logarithmique) et θ0 de {amin}° à {amax}°, depuis le sol : à 0,1 % près sur {p01} % de la carte, à 1 % près sur {p1} %, à 5 % près sur {p5} % ; la formule échoue sur {pb} %. Le pire là où elle tient : {worst} % à V0√k {wr}, θ0 {wa}°. Le lancer actuel (V0√k {lr}, θ0 {la}°) : {here}.",
+  "models.map.desc": "Erreur relative de {q} par {model} face au modèle exact, sur V0√k de {rmin} à {rmax} (échelle logarithmique) et θ0 de {amin}° à {amax}°, depuis le sol : à 0,1 % près sur {p01} % de la carte, à 1 % près sur {p1} %, à 5 % près sur {p5} % ; la formule échoue sur {pb} %. Le pire là où elle tient : {worst} % à V0√k {wr}, θ0 {wa}°. Le lancer actuel (V0√k {lr}, θ0 {la}°), dans sa case : {here}.",
   "models.map.here": "{e} %",
   "models.map.here.none": "hors de la carte",
   "models.map.here.broken": "la formule échoue",

@@ -198,6 +198,7 @@ export async function drawMap(canvas, map, m, q, launch, words) {
     claimed[c] = map.claimed(c, m) ? 1 : 0;
   }
   const bands = codes.map(band);
+  if (!(await phase())) return false;
   // Cells (each rectangle from its edges, so that neighbours meet without seams).
   const colours = [...BANDS.map(([, c]) => c), BROKEN];
   for (let j = 0; j < rows; j++) {

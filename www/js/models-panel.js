@@ -29,7 +29,7 @@ const COLUMNS = [
   ["bestTheta0", "optimum.exact.theta0", fmtAngle],
 ];
 /** Each path's own dash on the trajectory chart; its colour is its key's (CSS below: light and dark). */
-const PATH_DASHES = [[9, 4], [2, 3], [12, 3, 2, 3]];
+const PATH_DASHES = [[9, 4], [3, 3], [12, 3, 2, 3]];
 const PATH_POINTS = 240;
 
 const CSS = `.pw .models{border:1px solid currentColor;border-radius:6px;padding:.75rem;margin:0 0 1rem}
@@ -241,7 +241,7 @@ class ModelsPanel {
     const r = this.inst.result;
     const vacuum = !r || Boolean(r.vacuum);
     this.noair.hidden = !vacuum;
-    for (const e of this.root.querySelectorAll("[data-models-table], [data-models-overlay]")) e.hidden = vacuum;
+    for (const e of this.root.querySelectorAll("[data-models-table], [data-models-overlay], [data-models-map]")) e.hidden = vacuum;
     if (vacuum) {
       this.estimates = null;
       this.drawOverlay();
@@ -343,7 +343,7 @@ class ModelsPanel {
     ctx.rect(l, t, r - l, b - t);
     ctx.clip();
     ctx.strokeStyle = colour;
-    ctx.lineWidth = 2.5 * s;
+    ctx.lineWidth = 3 * s;
     ctx.setLineDash(PATH_DASHES[n].map((v) => v * s));
     ctx.beginPath();
     for (let i = 0; i < pts.length; i += 2) {
@@ -372,11 +372,11 @@ class ModelsPanel {
       this.status.textContent = this.t("models.map.computing", { p: String(p) });
     }).then(async () => {
       this.progress.hidden = true;
-      await new Promise((resolve) => requestAnimationFrame(resolve)); // the last slice's frame first
       const said = this.text.num(this.t("models.map.done", { n: String(this.map.cells), s: ((performance.now() - started) / 1000).toFixed(1) }));
       this.status.textContent = said;
+      await nextTask();
       this.fillModels();
-      await new Promise((resolve) => requestAnimationFrame(resolve));
+      await nextTask();
       await this.drawMapNow();
       this.root.dataset.mapReady = "";
       this.live.textContent = said;
