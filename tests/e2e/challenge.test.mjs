@@ -207,7 +207,7 @@ test("the default page fetches none of the challenge's files; a task page fetche
   page.on("request", (r) => fetched.push(new URL(r.url()).pathname));
   await gotoReady(env, page, "");
   await page.waitForTimeout(500);
-  assert.deepEqual(fetched.filter((p) => /challenge|i18n-task|frame-map/.test(p)), []);
+  assert.deepEqual(fetched.filter((p) => /challenge|i18n-task|chart-frame/.test(p)), []);
   await gotoReady(env, page, "?task=best-angle");
   await page.waitForSelector('[data-task="best-angle"]');
   assert.ok(fetched.some((p) => p.endsWith("/js/challenge.js")) && fetched.some((p) => p.endsWith("/i18n-task/en.js")), fetched.join("\n"));

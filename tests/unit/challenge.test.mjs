@@ -9,6 +9,8 @@ import { lockOf, lockedChange, unlocked } from "../../www/js/task.js";
 import { readUrl, queryFor } from "../../www/js/url.js";
 import { english } from "../../www/js/text.js";
 
+await english.more(); // the ignored parameters' words (www/i18n-more/), as app.js loads them before it lists any
+
 test("a task's settings: defaults per task, a query or an object, typed errors naming the setting", () => {
   assert.deepEqual(settingsOf({ task: "hit" }), { task: "hit", given: "v0", quantity: "range", target: null, seed: 1, tries: 3, pass: 1, bands: null });
   assert.deepEqual(settingsOf("best-angle"), { task: "best-angle", given: "v0", quantity: "range", target: null, seed: 1, tries: 3, pass: 3, bands: [0.5, 1, 2] });

@@ -10,6 +10,7 @@ import labEn from "../../www/i18n-lab/en.js";
 import moreEn from "../../www/i18n-more/en.js";
 import taskEn from "../../www/i18n-task/en.js";
 import audioEn from "../../www/i18n-audio/en.js";
+import modelsEn from "../../www/i18n-models/en.js";
 import { CHARTS, FLAGS, PARAMS, PLANETS, PROJECTILES } from "../../www/js/schema.js";
 import { escapeHtml, makeText, mathHtml, placeholders, plainText } from "../../www/js/text.js";
 
@@ -31,12 +32,13 @@ test("every literal key the page's modules use is in the English catalog", () =>
   assert.ok(used.size > 80, `found ${used.size} keys`);
   // The lab's words (lab.*) are in its own catalog, loaded with it (www/i18n-lab/), the
   // challenge's (task.*) in www/i18n-task/, the audio trace's, spoken results' and keys dialog's
-  // in www/i18n-audio/; the words shown on first use are in www/i18n-more/.
-  const missing = [...used].filter((k) => !(k in en) && !(k in moreEn) && !(k.startsWith("lab.") && k in labEn) && !(k.startsWith("task.") && k in taskEn) && !(k in audioEn));
+  // in www/i18n-audio/, the models' (models.*, model.*) in www/i18n-models/; the words shown
+  // on first use are in www/i18n-more/.
+  const missing = [...used].filter((k) => !(k in en) && !(k in moreEn) && !(k.startsWith("lab.") && k in labEn) && !(k.startsWith("task.") && k in taskEn) && !(k in audioEn) && !(k.startsWith("model") && k in modelsEn));
   assert.deepEqual(missing, []);
 });
 
-for (const [feature, english] of [["lab", labEn], ["task", taskEn], ["audio", audioEn]]) {
+for (const [feature, english] of [["lab", labEn], ["task", taskEn], ["audio", audioEn], ["models", modelsEn]]) {
   test(`the ${feature}'s catalogs (www/i18n-${feature}/) have English's keys and placeholders, in every language of www/i18n`, async () => {
     const DIR = join(ROOT, `www/i18n-${feature}`);
     const codes = readdirSync(I18N).filter((f) => f.endsWith(".js")).sort();
@@ -171,4 +173,12 @@ test("index.html preloads every module of www/js (the module graph arrives in on
 test("language-neutral math (the working panel's symbols) renders with the same notation, escaped", () => {
   assert.equal(mathHtml("*b*_{3} = √(−1 − 4*b*_{1}*b*_{2})"), "<i>b</i><sub>3</sub> = √(−1 − 4<i>b</i><sub>1</sub><i>b</i><sub>2</sub>)");
   assert.equal(mathHtml("<x> & *y*"), "&lt;x&gt; &amp; <i>y</i>");
+});
+
+test("every model of physics::approx (its key()) has its name and claim in the models' catalog", () => {
+  const dir = join(ROOT, "src/physics/approx");
+  const keys = readdirSync(dir).filter((f) => f.endsWith(".rs")).flatMap((f) =>
+    [...readFileSync(join(dir, f), "utf8").matchAll(/fn key\(&self\) -> &'static str \{\s*"(\w+)"/g)].map((m) => m[1]));
+  assert.ok(keys.length >= 5, `found ${keys}`);
+  assert.deepEqual(keys.flatMap((k) => [`model.${k}`, `model.${k}.claim`]).filter((k) => !(k in modelsEn)), []);
 });

@@ -284,5 +284,6 @@ export default {
   "task.not_started": "Die Aufgabe konnte nicht starten",
   "action.audio": "Kurve anhören",
   "action.shortcuts": "Tastenkürzel",
-  "action.animate": "Trotzdem animieren"
+  "action.animate": "Trotzdem animieren",
+  "action.models": "Modelle der Literatur vergleichen"
 };

@@ -285,5 +285,6 @@ export default {
   "task.not_started": "The task could not start",
   "action.audio": "Hear the curve",
   "action.shortcuts": "Keyboard shortcuts",
-  "action.animate": "Animate anyway"
+  "action.animate": "Animate anyway",
+  "action.models": "Compare the literature's models"
 };

@@ -284,5 +284,6 @@ export default {
   "task.not_started": "No se pudo iniciar la tarea",
   "action.audio": "Escuchar la curva",
   "action.shortcuts": "Atajos de teclado",
-  "action.animate": "Animar de todos modos"
+  "action.animate": "Animar de todos modos",
+  "action.models": "Comparar los modelos de la literatura"
 };

@@ -285,5 +285,6 @@ export default {
   "task.not_started": "L’exercice n’a pas pu démarrer",
   "action.audio": "Écouter la courbe",
   "action.shortcuts": "Raccourcis clavier",
-  "action.animate": "Animer quand même"
+  "action.animate": "Animer quand même",
+  "action.models": "Comparer les modèles de la littérature"
 };

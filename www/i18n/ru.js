@@ -284,5 +284,6 @@ export default {
   "task.not_started": "Не удалось запустить задачу",
   "action.audio": "Прослушать кривую",
   "action.shortcuts": "Сочетания клавиш",
-  "action.animate": "Всё равно анимировать"
+  "action.animate": "Всё равно анимировать",
+  "action.models": "Сравнить модели из литературы"
 };

@@ -12,7 +12,7 @@ import {
 } from "./challenge-score.js";
 import { adoptStyle, featureWords } from "./feature.js";
 import { fmtPlain, getPath } from "./format.js";
-import { frameMap } from "./frame-map.js";
+import { frameMap, overlayOf } from "./chart-frame.js";
 import { PARAM, PARAM_NAMES, launchParams, parseNumber } from "./params.js";
 
 // One import each (not a template): esbuild then shares no glob helper with the page.
@@ -355,14 +355,8 @@ class Challenge {
   drawTarget() {
     const main = this.scope.$('canvas[data-chart="trajectory"]');
     if (!main || this.scope.destroyed) return;
-    let o = this.scope.$('canvas[data-overlay="task"]');
-    if (!o) {
-      o = el("canvas", { class: "overlay", "data-overlay": "task", "aria-hidden": "true" });
-      main.parentElement.append(o);
-    }
-    if (o.width !== main.width || o.height !== main.height) [o.width, o.height] = [main.width, main.height];
+    const o = overlayOf(main, "task");
     const ctx = o.getContext("2d");
-    ctx.clearRect(0, 0, o.width, o.height);
     const map = frameMap(this.inst.widget);
     if (!map) return;
     const { x, y, r } = this.target;

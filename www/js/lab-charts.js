@@ -1,8 +1,8 @@
 // The fit drawn (js/lab-panel.js): the measured points on an overlay of the trajectory
 // chart, placed by the widget's own flight, and the residual chart of the fit beside
 // that of the drag-free fit, with its text alternative. Each takes the panel.
-import { frameMap } from "./frame-map.js";
-import { el, sig } from "./lab-markup.js";
+import { frameMap, overlayOf } from "./chart-frame.js";
+import { sig } from "./lab-markup.js";
 
 const RESIDUAL_HEIGHT = 180; // CSS px
 
@@ -10,17 +10,8 @@ const RESIDUAL_HEIGHT = 180; // CSS px
 export function drawPoints(panel) {
   const main = panel.scope.$('canvas[data-chart="trajectory"]');
   if (!main || panel.scope.destroyed) return;
-  let o = panel.scope.$('canvas[data-overlay="lab"]');
-  if (!o) {
-    o = el("canvas", { class: "overlay", "data-overlay": "lab", "aria-hidden": "true" });
-    main.parentElement.append(o);
-  }
-  if (o.width !== main.width || o.height !== main.height) {
-    o.width = main.width;
-    o.height = main.height;
-  }
+  const o = overlayOf(main, "lab");
   const ctx = o.getContext("2d");
-  ctx.clearRect(0, 0, o.width, o.height);
   const map = panel.points && panel.result && frameMap(panel.inst.widget);
   if (!map) return;
   const { x0, h0 } = panel.result.params;

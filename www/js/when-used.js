@@ -94,12 +94,16 @@ export function wireOnDemand(inst) {
   })));
 }
 
-/** The lab (js/lab-panel.js, its words and its wasm) loads on the first press of its button. */
+/**
+ * The lab (js/lab-panel.js, its words and its wasm) and the models (js/models-panel.js, on
+ * the same wasm) load on the first press of their buttons.
+ */
 export function wireLab(inst) {
   const { scope, text } = inst;
-  const lab = scope.$('[data-action="lab"]');
-  lab?.addEventListener("click", () => import("./lab-panel.js").then((m) => m.openLab(inst, lab, validateParams)).catch((e) =>
-    inst.messages.alert("calc", { title: text.t("action.lab"), text: errorText(e, text), dismissible: true })));
+  const open = (b, load) => b?.addEventListener("click", () => load(b).catch((e) =>
+    inst.messages.alert("calc", { title: text.t(`action.${b.dataset.action}`), text: errorText(e, text), dismissible: true })));
+  open(scope.$('[data-action="lab"]'), (b) => import("./lab-panel.js").then((m) => m.openLab(inst, b, validateParams)));
+  open(scope.$('[data-action="models"]'), (b) => import("./models-panel.js").then((m) => m.openModels(inst, b)));
 }
 
 /** How far outside the viewport the results panel counts as seen (as the charts, lazy.js). */
@@ -172,3 +176,9 @@ export function wireAudio(inst) {
     // no storage: spoken results start off
   }
 }
+/**
+ * solve()'s `models` for the launch `params` (widget.js): the literature's models, from
+ * js/models.js on the on-demand module, loaded on the first call (a file of its own in
+ * dist/, as the panels', so that the page's solve() and the models panel share one).
+ */
+export const modelsOf = (params) => import("./models.js").then((m) => m.estimates(params));

@@ -1,6 +1,6 @@
-// The trajectory chart's data-to-pixel map, read off the widget's own flight: what the
-// features drawn over that chart on an overlay of their own (the lab's points, a task's
-// target) place themselves by. Loaded with them, on first use.
+// What the panels loaded on first use (the lab, the models) draw on the trajectory chart
+// with: the chart's data-to-pixel map, read off the widget's own flight, and an overlay
+// canvas of their own above it.
 
 /** The chart's data-to-pixel map, read off Widget `w`'s own flight (flight_at): linear per axis; null if none. */
 export function frameMap(w) {
@@ -28,4 +28,22 @@ export function frameMap(w) {
   const px = axis("x", 0);
   const py = axis("y", 1);
   return px && py ? { px, py, plot: end.plot } : null;
+}
+
+/** The overlay canvas `name` over chart canvas `main` (made once), at its size and cleared. */
+export function overlayOf(main, name) {
+  let o = main.parentElement.querySelector(`canvas[data-overlay="${name}"]`);
+  if (!o) {
+    o = document.createElement("canvas");
+    o.className = "overlay";
+    o.dataset.overlay = name;
+    o.setAttribute("aria-hidden", "true");
+    main.parentElement.append(o);
+  }
+  if (o.width !== main.width || o.height !== main.height) {
+    o.width = main.width;
+    o.height = main.height;
+  }
+  o.getContext("2d").clearRect(0, 0, o.width, o.height);
+  return o;
 }
