@@ -152,6 +152,8 @@ export function wireResults(inst) {
   }, { rootMargin: `${RESULTS_MARGIN}px 0px` });
   io.observe(panel);
   scope.cleanups.push(() => io.disconnect());
+}
+
 /**
  * The audio trace, spoken results and the keys dialog (audio-panel.js): loaded by their
  * buttons, by `?` (the keys) and Alt+Shift+A (the trace) anywhere in the widget but a text
@@ -176,6 +178,7 @@ export function wireAudio(inst) {
     // no storage: spoken results start off
   }
 }
+
 /**
  * solve()'s `models` for the launch `params` (widget.js): the literature's models, from
  * js/models.js on the on-demand module, loaded on the first call (a file of its own in
