@@ -1,7 +1,8 @@
 // What a widget (js/instance.js) wires at build but loads on first use: the zoom, the
-// flight in motion, the kept flights, presentation, the lab and the results panel's tables. Each sets its field of the
-// instance (`zoom`, `flight`, `kept`, `presentation`) once its module is there, null until
-// then; the press that asked for it is replayed (demand.js).
+// flight in motion, the kept flights, presentation, the lab and the results panel's tables.
+// Each sets its field of the instance (`zoom`, `flight`, `kept`, `presentation`, `results`)
+// once its module is there, null until then; the press that asked for it is replayed
+// (demand.js).
 import { once, onFirstUse } from "./demand.js";
 import { errorText } from "./dom.js";
 import { getPath } from "./format.js";
