@@ -167,17 +167,15 @@ const handle = mount(root, {
   },
 });
 // A score goes to the page that embeds this one, only to the origin it named (?origin=
-// https://lms.example: an origin, never "*").
-const parentOrigin = (() => {
-  try {
-    const o = new URL(origin).origin;
-    return o === "null" ? null : o;
-  } catch {
-    return null;
-  }
-})();
-if (parentOrigin && window.parent !== window) {
-  root.addEventListener("projectile-score", (ev) => window.parent.postMessage({ type: "projectile-score", ...ev.detail }, parentOrigin));
+// https://lms.example; never "*"; one that is not an origin is refused by postMessage).
+if (origin && origin !== "*" && window.parent !== window) {
+  root.addEventListener("projectile-score", (ev) => {
+    try {
+      window.parent.postMessage({ type: "projectile-score", ...ev.detail }, origin);
+    } catch {
+      // not an origin: nothing is sent
+    }
+  });
 }
 handle.ready.then((ok) => {
   document.documentElement.dataset.app = ok ? "ready" : "error";

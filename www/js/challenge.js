@@ -45,8 +45,7 @@ const FIXED = {
 export async function openChallenge(inst, raw) {
   adoptStyle(CSS);
   const t = await featureWords(CATALOGS, inst.text.code);
-  await inst.ready;
-  if (inst.destroyed) return null;
+  if (!(await inst.ready) || inst.destroyed) return null; // no wasm: the widget says so, and there is nothing to judge with
   const challenge = new Challenge(inst, t, settingsOf(raw));
   inst.challenge = challenge;
   return challenge;
