@@ -25,10 +25,16 @@ const MODES = [
   ["ball mode", "?ball=1", "light"],
   ["no air: the vacuum model", "?ball=1&rho=0&g=1.62", "light"],
   ["a cliff launch with every overlay, dark theme", "?h0=50&vacuum=1&compare=1&twoterm=1&descent=1", "dark"],
+  // Tasks (docs/challenges.md): the panel, the locked fields, the verdict.
+  ["a hit-the-target task after a launch", "?task=hit&seed=11", "light", '[data-action="task-launch"]'],
+  ["a prediction, dark theme", "?task=predict&lock=g", "dark"],
+  ["a best-angle task answered, dark theme", "?task=best-angle&tries=1", "dark", '[data-action="task-check"]'],
 ];
 
-for (const [name, path, scheme] of MODES) {
+for (const [name, path, scheme, press] of MODES) {
   test(`axe-core, WCAG 2.1 AA: no violations in ${name}`, () => withPage(env, { context: { colorScheme: scheme }, path }, async ({ page }) => {
+    if (path.includes("task=")) await page.waitForSelector("[data-task]");
+    if (press) await page.click(press);
     for (const d of await page.$$("details")) await d.evaluate((el) => { el.open = true; });
     await page.waitForTimeout(200);
     assert.deepEqual(await violations(page), []);

@@ -168,8 +168,9 @@ class Challenge {
     this.go.disabled = this.left <= 0;
     this.tries.textContent = this.left > 0 ? t("task.tries", { n: this.left }) : t("task.over");
     const stars = this.last ? this.last.stars : 0;
-    this.stars.textContent = `${"★".repeat(stars)}${"☆".repeat(MAX_STARS - stars)}`;
-    this.stars.setAttribute("aria-label", t("task.stars", { n: stars, max: MAX_STARS }));
+    // The stars drawn, and said in words (a screen reader reads the words only).
+    this.stars.replaceChildren(el("span", { "aria-hidden": "true" }, `${"★".repeat(stars)}${"☆".repeat(MAX_STARS - stars)}`),
+      el("span", { class: "visually-hidden" }, t("task.stars", { n: stars, max: MAX_STARS })));
     this.stars.hidden = !this.last;
   }
 
