@@ -110,6 +110,22 @@ test("the same seed gives the same target, another seed another; the target is a
   assert.equal(await page.evaluate(() => window.scores[0].stars), 3);
 }));
 
+test("θ0 given: the student finds V0; the seed's own V0 hits its target, and V0's field is the one left free", () => withPage(env, { path: "?task=hit&given=theta0&theta0=35&seed=4&tries=2" }, async ({ page }) => {
+  await page.waitForSelector('[data-task="hit"]');
+  assert.match(await page.textContent("[data-task-statement]"), /θ0 = 35° is fixed: find the launch speed V0/);
+  assert.equal(await page.isDisabled("input[type=range][name=theta0]"), true);
+  assert.equal(await page.isDisabled("input[type=range][name=v0]"), false);
+  await page.evaluate(() => document.querySelector('[data-action="task-solution"]').click());
+  const v0 = Number((await page.textContent('[data-readout="task.solution"]')).match(/V0 = ([\d.]+) m\/s/)[1]);
+  await recordScores(page);
+  await page.fill("input[type=text][name=v0]", String(v0));
+  await page.click('[data-action="task-launch"]');
+  await page.waitForFunction(() => window.scores.length === 1);
+  const d = await page.evaluate(() => window.scores[0]);
+  assert.deepEqual([d.stars, d.success], [3, true]);
+  assert.match(d.response, new RegExp(`(^|&)v0=${v0}(&|$)`));
+}));
+
 test("predict the range: the results and the chart are hidden until checked; 1 % off gets 3 stars against solve()'s exact range", () => withPage(env, { path: "?task=predict&quantity=range&v0=40&theta0=30&k=0.000625" }, async ({ page }) => {
   await page.waitForSelector('[data-task="predict"]');
   assert.equal(await page.isVisible(".pw .results"), false);
