@@ -123,7 +123,7 @@ class AudioPanel {
     Object.assign(this, { sourceSelect: source, axisSelect: axis, speedSelect: speed, volumeInput: volume });
     const settings = el("div", { class: "audio-settings" });
     settings.append(sourceWrap, axisWrap, speedWrap, volumeWrap);
-    this.slider = el("input", { type: "range", class: "audio-point", id: id("point"), name: "trace", min: "0", max: String(STEPS - 1), step: "1", value: "0", "aria-describedby": id("reading"), "data-audio-point": "" });
+    this.slider = el("input", { type: "range", class: "audio-point", id: id("point"), name: "trace", min: "0", max: String(STEPS - 1), step: "1", value: "0", "aria-describedby": id("intro"), "data-audio-point": "" });
     this.reading = el("p", { class: "hint", id: id("reading"), "data-audio-reading": "" });
     this.marks = el("ul", { "aria-labelledby": id("marks") });
     this.live = el("p", { class: "visually-hidden", role: "status", "aria-live": "polite", "data-audio-live": "" });
@@ -145,7 +145,7 @@ class AudioPanel {
     // Settings.
     axis.value = "time";
     speed.value = String(this.speed);
-    volume.value = String(this.volume);
+    this.setVolume(this.volume, false);
     on.checked = Boolean(this.speech.level);
     level.value = this.speech.level || "results";
     source.addEventListener("focus", () => this.fillSources());
@@ -154,8 +154,8 @@ class AudioPanel {
       this.refresh();
     });
     axis.addEventListener("change", () => this.restart());
-    speed.addEventListener("change", () => this.setSpeed(Number(speed.value)));
-    volume.addEventListener("input", () => this.setVolume(Number(volume.value)));
+    speed.addEventListener("change", () => this.setSpeed(Number(speed.value), false));
+    volume.addEventListener("input", () => this.setVolume(Number(volume.value), false));
     on.addEventListener("change", () => this.speech.set(on.checked ? level.value : null));
     level.addEventListener("change", () => {
       if (on.checked) this.speech.set(level.value);
@@ -324,18 +324,21 @@ class AudioPanel {
     this.speech.reading(words);
   }
 
-  setSpeed(i) {
+  /** Speed `i` of SPEEDS; `tell`: say it (a key did it, not the menu, which says it itself). */
+  setSpeed(i, tell = true) {
     this.speed = Math.max(0, Math.min(SPEEDS.length - 1, i));
     this.speedSelect.value = String(this.speed);
-    this.say(this.t("audio.speed.now", { s: this.text.num(String(SPEEDS[this.speed])) }));
+    if (tell) this.say(this.t("audio.speed.now", { s: this.text.num(String(SPEEDS[this.speed])) }));
     this.restart();
   }
 
-  setVolume(v) {
+  /** Volume `v` %; `tell`: say it (a key did it, not the slider, which says it itself). */
+  setVolume(v, tell = true) {
     this.volume = Math.max(0, Math.min(100, v));
     this.volumeInput.value = String(this.volume);
+    this.volumeInput.setAttribute("aria-valuetext", `${this.volume} %`);
     if (this.playing) this.playing.handle.master.gain.value = this.volume / 100;
-    this.say(this.t("audio.volume.now", { v: this.volume }));
+    if (tell) this.say(this.t("audio.volume.now", { v: this.volume }));
   }
 
   /** A setting changed while playing: on from the point reached, with the new setting. */
