@@ -1,4 +1,4 @@
-// WCAG 2.1 A and AA rules by axe-core (a real rule engine, pinned in package.json) over the
+// WCAG 2.1 A and AA rules (and heading-order) by axe-core (a real rule engine, pinned in package.json) over the
 // whole page in each of its modes: k mode, ball mode, no air (the vacuum model), the
 // results panel opened, and the dark theme; and in its states: a flight playing with Pause
 // and Slow motion pressed, and presentation mode, in both themes. axe runs through page.evaluate, which the
@@ -15,7 +15,9 @@ const AXE = readFileSync(createRequire(import.meta.url).resolve("axe-core/axe.mi
 async function violations(page) {
   await page.evaluate(AXE);
   return page.evaluate(async () => {
-    const r = await window.axe.run(document, { runOnly: { type: "tag", values: ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"] } });
+    // WCAG 2.1 A and AA, and heading-order (a best practice that Lighthouse scores): no level skipped.
+    const r = await window.axe.run(document, { runOnly: { type: "tag", values: ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"] }, rules: { "heading-order": { enabled: true } } });
+    if (!r.passes.concat(r.violations).some((v) => v.id === "heading-order")) return ["heading-order did not run"];
     return r.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map((n) => n.target.join(" ")).join(", ")}`);
   });
 }

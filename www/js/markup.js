@@ -144,7 +144,7 @@ function chartMarkup(id, name, text) {
   return `
       <figure class="chart" data-figure="${name}" aria-labelledby="${id(`${name}-heading`)}">
         <div class="chart-head">
-          <h3 id="${id(`${name}-heading`)}">${inVacuum(name, "title", text)}</h3>
+          <h2 id="${id(`${name}-heading`)}">${inVacuum(name, "title", text)}</h2>
           <span class="chart-actions">
             ${name === "trajectory" ? zoomMarkup(text) : ""}
             ${name === "trajectory" ? `<button type="button" class="small" data-action="fullscreen" aria-pressed="false">${text.html("action.fullscreen")}</button>` : ""}
