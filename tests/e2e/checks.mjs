@@ -59,6 +59,10 @@ export function pageCheck(page) {
           skipped.push(key); // not a solve() readout (the flight's clock)
           continue;
         }
+        if (typeof fmt.getPath(r, key) === "boolean") {
+          skipped.push(key); // a flag the page words in its own catalog (models.<key>.claimed: "not valid here (…)")
+          continue;
+        }
         if (/^asymptote\.\w+\.error$/.test(key) && r.asymptote === undefined) {
           // With no air solve() has no asymptote (model "vacuum"): the page hides these.
           if (el.checkVisibility()) problems.push(`readout ${key} is shown with no air`);

@@ -1,7 +1,8 @@
 // Headless screenshots for a visual check (not a test):
 //   BASE_URL=http://127.0.0.1:8123/ node tests/e2e/screenshots.mjs [out-dir]
 // Writes main-1280.png (also the docs/screenshot.png candidate), main-360.png,
-// embed-360.png, dark-1280.png, probe.png and alert.png; long pages are also cut
+// embed-360.png, dark-1280.png, probe.png, alert.png and the models panel with a path
+// drawn and its map (models-1280.png, models-360.png, models-dark-1024.png); long pages are also cut
 // into -0, -1, … tiles of 1100 px for viewing.
 import { mkdirSync } from "node:fs";
 import { join } from "node:path";
@@ -56,4 +57,15 @@ await shot("alert", {
   },
   clip: async (page) => ({ x: 0, y: 0, width: 1280, height: 900 }),
 });
+/** The models panel open, Chudinov 2014's path drawn, the map computed (js/models-panel.js). */
+const models = async (page) => {
+  await page.click('[data-action="models"]');
+  await page.waitForSelector("[data-models]:not([hidden])");
+  await page.check('[data-models-overlay] input[value="chudinov2014"]');
+  await page.click("[data-models-map] > summary");
+  await page.waitForSelector("[data-models][data-map-ready]", { timeout: 60000 });
+};
+await shot("models-1280", { act: models, tiles: true });
+await shot("models-360", { width: 360, act: models, tiles: true });
+await shot("models-dark-1024", { width: 1024, height: 768, scheme: "dark", act: models, tiles: true });
 await env.close();

@@ -36,6 +36,7 @@ const CSS = `.pw .models{border:1px solid currentColor;border-radius:6px;padding
 .pw .models fieldset{border:0;padding:0;margin:.5rem 0}
 .pw .models fieldset label{margin-right:1rem;white-space:nowrap}
 .pw .models td .sub-label,.pw .models th .sub-label{display:block}
+.pw .models th[scope=row]{min-width:9em}
 .pw .models td.invalid,.pw .models .invalid{white-space:normal}
 .pw .models-map figure{margin:.5rem 0 0;contain:layout paint}
 .pw .models-map canvas{display:block;width:100%;background:var(--pw-surface,#fff);color:var(--pw-text,#000)}

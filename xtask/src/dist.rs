@@ -10,8 +10,8 @@ use crate::util::{self, Result};
 
 const CRATE: &str = "projectile-widget";
 const WASM_FILE: &str = "projectile_widget.wasm";
-/// The lab's module (`lab/`: fit(), parseTable()), a wasm of its own that the page
-/// loads on first use, built without the widget's exports (docs/lab.md).
+/// The lab's module (`lab/`: fit(), parseTable(), and the literature's models), a wasm
+/// of its own that the page loads on first use, built without the widget's exports (docs/lab.md).
 const LAB_CRATE: &str = "projectile-lab";
 const LAB_WASM_FILE: &str = "projectile_lab.wasm";
 const WASM_OPT_FEATURES: &[&str] = &[
