@@ -114,6 +114,6 @@ export function readoutText(key, r, k) {
   if (/^working\.real\.form\d$/.test(key)) return v === "artanh" || v === "arctan" ? v : DASH;
   if (/^working\.real\.(term\d|sum)$/.test(key)) return fmtMeasure(v);
   if (key.startsWith("working.")) return key === "working.theta1" ? fmtAngle(v) : fmtCoef(v);
-  if (key.endsWith(".theta") || key.endsWith(".theta0")) return fmtAngle(v);
+  if (key.endsWith(".theta") || key.endsWith(".theta0") || key.endsWith("Theta0")) return fmtAngle(v);
   return fmtMeasure(v);
 }

@@ -6,7 +6,7 @@
 // path, and "….error"), and the error map (js/models-map.js). Every text is textContent.
 import { adoptStyle, el, featureWords } from "./feature.js";
 import { frameMap, overlayOf } from "./chart-frame.js";
-import { fmtAngle, fmtMeasure, fmtPercent, fmtSigDigits, getPath, isNum } from "./format.js";
+import { fmtPercent, fmtSigDigits, getPath, isNum, readoutText } from "./format.js";
 import { BANDS, BROKEN, CLAIM, ErrorMap, drawMap, nextTask, sizeMap } from "./models-map.js";
 import { estimates, modelList, modelPath } from "./models.js";
 
@@ -19,14 +19,14 @@ const CATALOGS = {
   ru: () => import("../i18n-models/ru.js"),
 };
 
-/** The table's columns: the estimate's key, the exact value's solve() path, its format. */
+/** The table's columns: the estimate's key and the exact value's solve() path (each formatted by readoutText, as every readout). */
 const COLUMNS = [
-  ["l", "impact.exact.x", fmtMeasure],
-  ["h", "apex.exact.y", fmtMeasure],
-  ["t", "impact.exact.t", fmtMeasure],
-  ["xA", "apex.exact.x", fmtMeasure],
-  ["xAs", "asymptote.exact", fmtMeasure],
-  ["bestTheta0", "optimum.exact.theta0", fmtAngle],
+  ["l", "impact.exact.x"],
+  ["h", "apex.exact.y"],
+  ["t", "impact.exact.t"],
+  ["xA", "apex.exact.x"],
+  ["xAs", "asymptote.exact"],
+  ["bestTheta0", "optimum.exact.theta0"],
 ];
 /** Each path's own dash on the trajectory chart; its colour is its key's (CSS below: light and dark). */
 const PATH_DASHES = [[9, 4], [3, 3], [12, 3, 2, 3]];
@@ -274,21 +274,20 @@ class ModelsPanel {
 
   fillRows(r, est) {
     const { t, text } = this;
-    for (const [q, path, fmt] of COLUMNS) {
-      const cell = this.root.querySelector(`[data-models-exact="${path}"]`);
-      cell.textContent = text.num(fmt(getPath(r, path)));
+    for (const [, path] of COLUMNS) {
+      this.root.querySelector(`[data-models-exact="${path}"]`).textContent = text.num(readoutText(path, r));
     }
     for (const { key } of this.list) {
       const e = est[key] || { claimed: true, breaks: [] };
       const claimed = this.root.querySelector(`[data-readout="models.${key}.claimed"]`);
       claimed.textContent = t(e.claimed ? "models.claimed" : "models.unclaimed", { claim: t(`model.${key}.claim`) });
       claimed.classList.toggle("invalid", !e.claimed);
-      for (const [q, path, fmt] of COLUMNS) {
+      for (const [q, path] of COLUMNS) {
         const v = e[q];
         const exact = getPath(r, path);
         const value = this.root.querySelector(`[data-readout="models.${key}.${q}"]`);
         const err = this.root.querySelector(`[data-readout="models.${key}.${q}.error"]`);
-        value.textContent = text.num(fmt(v));
+        value.textContent = text.num(readoutText(`models.${key}.${q}`, { models: est })); // as every solve() readout
         const broken = (e.breaks || []).includes(q);
         err.parentElement.classList.toggle("num", !broken); // words wrap, numbers do not
         err.parentElement.classList.toggle("invalid", broken);
