@@ -12,7 +12,7 @@ import {
 } from "./challenge-score.js";
 import { adoptStyle, featureWords } from "./feature.js";
 import { fmtPlain, getPath } from "./format.js";
-import { frameMap, overlayOf } from "./chart-frame.js";
+import { followChart, frameMap, overlayOf } from "./chart-frame.js";
 import { PARAM, PARAM_NAMES, launchParams, parseNumber } from "./params.js";
 
 // One import each (not a template): esbuild then shares no glob helper with the page.
@@ -341,14 +341,7 @@ class Challenge {
   wireTarget() {
     const redraw = () => requestAnimationFrame(() => this.drawTarget());
     this.inst.root.addEventListener("projectile-change", redraw);
-    const frame = this.scope.$('canvas[data-chart="trajectory"]');
-    if (!frame) return;
-    for (const ev of ["pointerup", "wheel", "keyup"]) frame.parentElement.addEventListener(ev, redraw, { passive: true });
-    if (typeof ResizeObserver === "function") {
-      const ro = new ResizeObserver(redraw);
-      ro.observe(frame);
-      this.scope.cleanups.push(() => ro.disconnect());
-    }
+    followChart(this.scope, redraw);
     redraw();
   }
 

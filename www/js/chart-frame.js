@@ -1,6 +1,6 @@
-// What the panels loaded on first use (the lab, the models) draw on the trajectory chart
-// with: the chart's data-to-pixel map, read off the widget's own flight, and an overlay
-// canvas of their own above it.
+// What the panels loaded on first use (the lab, a task, the models) draw on the trajectory
+// chart with: the chart's data-to-pixel map, read off the widget's own flight, an overlay
+// canvas of their own above it, and the moments its frame may have moved.
 
 /** The chart's data-to-pixel map, read off Widget `w`'s own flight (flight_at): linear per axis; null if none. */
 export function frameMap(w) {
@@ -46,4 +46,25 @@ export function overlayOf(main, name) {
   }
   o.getContext("2d").clearRect(0, 0, o.width, o.height);
   return o;
+}
+
+/**
+ * Calls `redraw` whenever the trajectory chart's frame may have moved: a pointer, wheel or key
+ * over it (zoom, pan), a resize (`onResize` then runs too), and its coming into view (off
+ * screen the chart is only marked stale, js/lazy.js, and keeps the frame of the flight it
+ * drew last: an overlay follows it when it is drawn). The observers go with `scope`.
+ */
+export function followChart(scope, redraw, onResize = () => {}) {
+  const frame = scope.$('canvas[data-chart="trajectory"]');
+  if (!frame) return;
+  for (const ev of ["pointerup", "wheel", "keyup"]) frame.parentElement.addEventListener(ev, redraw, { passive: true });
+  const watch = (o) => {
+    o.observe(frame);
+    scope.cleanups.push(() => o.disconnect());
+  };
+  if (typeof ResizeObserver === "function") watch(new ResizeObserver(() => {
+    redraw();
+    onResize();
+  }));
+  if (typeof IntersectionObserver === "function") watch(new IntersectionObserver((es) => es.some((e) => e.isIntersecting) && redraw()));
 }

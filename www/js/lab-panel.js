@@ -7,6 +7,7 @@
 // (lab-charts.js). Here: the ways in, the fit, its readouts and its errors.
 // Nothing from a file becomes HTML: every text is set with textContent.
 import { adoptStyle, featureWords } from "./feature.js";
+import { followChart } from "./chart-frame.js";
 import { fit, parseTable, sampleTable } from "./lab.js";
 import { drawPoints, drawResiduals } from "./lab-charts.js";
 import { FREE, el, optionsMarkup, resultsMarkup, sig, typedTable } from "./lab-markup.js";
@@ -128,22 +129,7 @@ class LabPanel {
     // The points follow the chart: after every recompute, resize, zoom or pan.
     const redraw = () => this.scheduleDraw();
     this.inst.root.addEventListener("projectile-change", redraw);
-    const frame = scope.$('canvas[data-chart="trajectory"]');
-    if (frame) {
-      for (const ev of ["pointerup", "wheel", "keyup"]) frame.parentElement.addEventListener(ev, redraw, { passive: true });
-      if (typeof ResizeObserver === "function") {
-        const ro = new ResizeObserver(redraw);
-        ro.observe(frame);
-        scope.cleanups.push(() => ro.disconnect());
-      }
-      // Off screen the chart is only marked stale (js/lazy.js) and keeps the frame of the flight
-      // it drew last: the points follow it when it is drawn, as it scrolls into view.
-      if (typeof IntersectionObserver === "function") {
-        const io = new IntersectionObserver((es) => es.some((e) => e.isIntersecting) && redraw());
-        io.observe(frame);
-        scope.cleanups.push(() => io.disconnect());
-      }
-    }
+    followChart(scope, redraw);
   }
 
   options(keepGood) {

@@ -5,9 +5,10 @@
 // value and its error against exact (data-readout="models.<key>.<quantity>", the solve()
 // path, and "….error"), and the error map (js/models-map.js). Every text is textContent.
 import { adoptStyle, el, featureWords } from "./feature.js";
-import { frameMap, overlayOf } from "./chart-frame.js";
+import { followChart, frameMap, overlayOf } from "./chart-frame.js";
 import { fmtPercent, fmtSigDigits, getPath, isNum, readoutText } from "./format.js";
 import { BANDS, BROKEN, CLAIM, ErrorMap, drawMap, nextTask, sizeMap } from "./models-map.js";
+import { COLUMNS, tableMarkup } from "./models-markup.js";
 import { estimates, modelList, modelPath } from "./models.js";
 
 // One import each (not a template): esbuild then shares no glob helper with the page.
@@ -19,15 +20,6 @@ const CATALOGS = {
   ru: () => import("../i18n-models/ru.js"),
 };
 
-/** The table's columns: the estimate's key and the exact value's solve() path (each formatted by readoutText, as every readout). */
-const COLUMNS = [
-  ["l", "impact.exact.x"],
-  ["h", "apex.exact.y"],
-  ["t", "impact.exact.t"],
-  ["xA", "apex.exact.x"],
-  ["xAs", "asymptote.exact"],
-  ["bestTheta0", "optimum.exact.theta0"],
-];
 /** Each path's own dash on the trajectory chart; its colour is its key's (CSS below: light and dark). */
 const PATH_DASHES = [[9, 4], [3, 3], [12, 3, 2, 3]];
 const PATH_POINTS = 240;
@@ -117,7 +109,9 @@ class ModelsPanel {
     this.heightNote.hidden = true;
     group.append(this.heightNote);
     root.append(group);
-    root.append(this.tableMarkup(id));
+    const { wrap, groundNote } = tableMarkup(this.t, this.list);
+    this.groundNote = groundNote;
+    root.append(wrap);
     root.append(this.mapMarkup(id));
     this.live = el("p", { class: "visually-hidden", role: "status", "aria-live": "polite", "aria-atomic": "true", "data-models-live": "" });
     root.append(this.live);
@@ -125,56 +119,7 @@ class ModelsPanel {
     // The overlay and the rows follow the launch, the map's mark too; the overlay follows the chart.
     const redraw = () => this.scheduleDraw();
     this.inst.root.addEventListener("projectile-change", () => this.refresh());
-    const frame = scope.$('canvas[data-chart="trajectory"]');
-    if (frame) {
-      for (const ev of ["pointerup", "wheel", "keyup"]) frame.parentElement.addEventListener(ev, redraw, { passive: true });
-      if (typeof ResizeObserver === "function") {
-        const ro = new ResizeObserver(() => {
-          redraw();
-          this.drawMapNow();
-        });
-        ro.observe(frame);
-        scope.cleanups.push(() => ro.disconnect());
-      }
-      if (typeof IntersectionObserver === "function") {
-        const io = new IntersectionObserver((es) => es.some((e) => e.isIntersecting) && redraw());
-        io.observe(frame);
-        scope.cleanups.push(() => io.disconnect());
-      }
-    }
-  }
-
-  tableMarkup(id) {
-    const { t } = this;
-    const wrap = el("div", { class: "table-wrap" });
-    const table = el("table", { class: "readouts", "data-models-table": "" });
-    table.append(el("caption", {}, t("models.table.caption")));
-    const head = el("tr");
-    head.append(el("th", { scope: "col" }, t("models.table.model")));
-    for (const [q] of COLUMNS) head.append(el("th", { scope: "col", class: "num" }, t(`models.q.${q}`)));
-    const thead = el("thead");
-    thead.append(head);
-    const body = el("tbody");
-    const exact = el("tr");
-    exact.append(el("th", { scope: "row" }, t("models.table.exact")));
-    for (const [, path] of COLUMNS) exact.append(el("td", { class: "num", "data-models-exact": path }, "—"));
-    body.append(exact);
-    for (const { key } of this.list) {
-      const tr = el("tr", { "data-model": key });
-      const th = el("th", { scope: "row" }, t(`model.${key}`));
-      th.append(el("span", { class: "sub-label", "data-readout": `models.${key}.claimed` }));
-      tr.append(th);
-      for (const [q] of COLUMNS) {
-        const td = el("td", { class: "num" });
-        td.append(el("span", { "data-readout": `models.${key}.${q}` }, "—"), el("span", { class: "sub-label", "data-readout": `models.${key}.${q}.error` }));
-        tr.append(td);
-      }
-      body.append(tr);
-    }
-    table.append(thead, body);
-    this.groundNote = el("p", { class: "hint" }, t("models.ground"));
-    wrap.append(table, this.groundNote);
-    return wrap;
+    followChart(scope, redraw, () => this.drawMapNow());
   }
 
   mapMarkup(id) {

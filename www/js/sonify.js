@@ -12,6 +12,8 @@
 //   asymptote   a low sine (DRONE) that swells after the apex as x nears x_as.
 // No file is loaded: every sound is an oscillator.
 
+import { getPath } from "./format.js";
+
 /** The tone's range, Hz (two octaves; a sine, so no harmonic reaches an earcon). */
 export const PITCH = { low: 220, high: 880 };
 /** The earcons' pitches, Hz, and lengths, s. */
@@ -159,4 +161,33 @@ export function playPlan(ctx, plan, { volume = 0.8, from = 0, delay = 0.05 } = {
       master.disconnect();
     },
   };
+}
+
+/** A point's audio time (s) under the plan's axis and speed. */
+export function audioTime(plan, p, axis, speed, first, last) {
+  return axis === "x" ? (plan.duration * (p.x - first.x)) / (last.x - first.x || 1) : (p.t - first.t) / speed;
+}
+
+/**
+ * The widget's rows (Widget.points) as one curve: "numeric" (RK4: t, x, y), "analytic" (the
+ * analytic x, y, t at the same slope angles) or "vacuum" (the parabola), with the marks of
+ * the same model from the solve() object `r`.
+ */
+export function fromRows(rows, r, model) {
+  const list = Array.isArray(rows) ? rows : [];
+  const vacuum = model === "vacuum";
+  const analytic = model === "analytic";
+  const points = list.map((p) => (analytic ? { t: p.analytic_t, x: p.analytic_x, y: p.analytic_y, theta: p.theta } : { t: p.t, x: p.x, y: p.y, theta: p.theta }))
+    .filter((p) => [p.t, p.x, p.y].every(Number.isFinite));
+  const marks = vacuum
+    ? { apex: getPath(r, "vacuum.apex"), impact: getPath(r, "vacuum.impact") }
+    : { apex: getPath(r, `apex.${model}`), impact: getPath(r, `impact.${model}`), asymptote: getPath(r, `asymptote.${model}`) };
+  // The rows end at the step nearest the impact: the impact itself (y = -h0) ends the curve.
+  const last = points[points.length - 1];
+  const { impact } = marks;
+  const ground = -(getPath(r, "params.h0") || 0);
+  if (last && impact && [impact.t, impact.x].every(Number.isFinite) && impact.t > last.t + 1e-9) {
+    points.push({ t: impact.t, x: impact.x, y: ground, theta: impact.theta });
+  }
+  return { points, marks };
 }
