@@ -158,39 +158,23 @@ impl Widget {
 
 /// `Widget` methods that are the [`Core`] method of their name (see its doc), with its
 /// answer as a JS value: `draw` ones draw on the page's canvases, `read` ones only read,
-/// and `mut` ones change the state only, with no answer.
+/// and `mut` ones change the state only (their answer is `undefined`).
 macro_rules! forward {
-    () => {};
-    ($(#[$m:meta])* draw $name:ident($($a:ident: $t:ty),*); $($rest:tt)*) => {
+    ($($(#[$m:meta])* $kind:ident $name:ident($($a:ident: $t:ty),*);)*) => {$(
         #[wasm_bindgen]
         impl Widget {
             $(#[$m])*
             pub fn $name(&mut self, $($a: $t),*) -> Result<JsValue, JsValue> {
-                to_js(&self.with(|c, p| c.$name($($a,)* p))?)
+                forward!(@$kind self.$name($($a),*))
             }
         }
-        forward!($($rest)*);
-    };
-    ($(#[$m:meta])* mut $name:ident($($a:ident: $t:ty),*); $($rest:tt)*) => {
-        #[wasm_bindgen]
-        impl Widget {
-            $(#[$m])*
-            pub fn $name(&mut self, $($a: $t),*) {
-                self.core.$name($($a),*)
-            }
-        }
-        forward!($($rest)*);
-    };
-    ($(#[$m:meta])* read $name:ident($($a:ident: $t:ty),*); $($rest:tt)*) => {
-        #[wasm_bindgen]
-        impl Widget {
-            $(#[$m])*
-            pub fn $name(&self, $($a: $t),*) -> Result<JsValue, JsValue> {
-                to_js(&self.core.$name($($a),*))
-            }
-        }
-        forward!($($rest)*);
-    };
+    )*};
+    (@draw $s:ident.$name:ident($($a:ident),*)) => { to_js(&$s.with(|c, p| c.$name($($a,)* p))?) };
+    (@read $s:ident.$name:ident($($a:ident),*)) => { to_js(&$s.core.$name($($a),*)) };
+    (@mut $s:ident.$name:ident($($a:ident),*)) => {{
+        $s.core.$name($($a),*);
+        Ok(JsValue::UNDEFINED)
+    }};
 }
 
 #[wasm_bindgen]
