@@ -3,6 +3,8 @@
 //! midair", drawn on HTML canvases.
 //!
 //! Layers, from the bottom (each uses only those above it in this list):
+//! - `math` (wasm32 only): the C math functions (`sin`, `cos`, `pow`, ...) as the
+//!   browser's `Math`, for size;
 //! - [`digits`]: numbers as text (the browser's number printing on wasm32, for size);
 //! - [`schema`]: every launch parameter defined once (name, unit, default, ranges);
 //! - [`physics`]: pure math (analytic formulas, RK4, exact quadrature), no browser;
@@ -23,6 +25,7 @@ pub mod chart;
 pub mod codegen;
 pub mod digits;
 pub mod export;
+mod math;
 // Not in the widget's own wasm (feature `page`): the lab is a module of its own (lab/).
 #[cfg(any(not(target_arch = "wasm32"), not(feature = "page")))]
 pub mod lab;

@@ -9,8 +9,8 @@ use std::path::{Path, PathBuf};
 
 /// The top-level modules, from the bottom: each may use only those before it.
 const LAYERS: &[&str] = &[
-    "digits", "schema", "physics", "presets", "solution", "probe", "export", "lab", "chart",
-    "widget", "codegen", "web",
+    "math", "digits", "schema", "physics", "presets", "solution", "probe", "export", "lab",
+    "chart", "widget", "codegen", "web",
 ];
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {

@@ -20,6 +20,14 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
+/// The allocator: talc rather than std's dlmalloc, which was 7,218 B of the wasm before
+/// `wasm-opt` (talc: 1,943 B): the wasm 109,469 -> 107,009 B gzipped, the slider steps
+/// and solve() as fast (`cargo xtask dist`, docs/performance.md). Single-threaded wasm,
+/// the memory grown as needed and freed blocks reused, as with dlmalloc.
+#[cfg(not(target_feature = "atomics"))]
+#[global_allocator]
+static TALC: talc::wasm::WasmDynamicTalc = talc::wasm::new_wasm_dynamic_allocator();
+
 /// Installs the panic hook, so a bug shows a message instead of a dead canvas.
 #[wasm_bindgen(start)]
 pub fn start() {

@@ -14,6 +14,11 @@ const WASM_FILE: &str = "projectile_widget.wasm";
 /// of its own that the page loads on first use, built without the widget's exports (docs/lab.md).
 const LAB_CRATE: &str = "projectile-lab";
 const LAB_WASM_FILE: &str = "projectile_lab.wasm";
+/// The C math functions that `src/math.rs` makes calls of the browser's `Math.NAME` on
+/// wasm32 (its `browser_math!` list; a test below compares the two). Their wasm exports
+/// are removed before `wasm-opt` (so that it inlines them) and their imports in the glue
+/// are bound to `Math.NAME` itself ([`bind_math_directly`]).
+const BROWSER_MATH: &[&str] = &["sin", "cos", "tan", "atan", "atan2", "log", "pow", "cbrt"];
 const WASM_OPT_FEATURES: &[&str] = &[
     "--enable-bulk-memory",
     "--enable-nontrapping-float-to-int",
@@ -83,6 +88,7 @@ pub fn dist() -> Result<()> {
                 .arg(&wasm),
         )?;
         let stem = file.trim_end_matches(".wasm");
+        bind_math_directly(&pkg.join(format!("{stem}.js")))?;
         optimize(&pkg.join(format!("{stem}_bg.wasm")))?;
     }
 
@@ -122,16 +128,74 @@ pub fn dist() -> Result<()> {
     Ok(())
 }
 
+/// Binds each import of the glue `js` that only calls `Math.NAME` ([`BROWSER_MATH`]) to
+/// `Math.NAME` itself: wasm-bindgen writes `__wbg_sin_…: function(arg0) { const ret =
+/// Math.sin(arg0); return ret; }`, which V8 calls as any JS function; imported as
+/// `Math.sin`, V8 calls its own sin from the wasm without entering JS. Prints how many.
+fn bind_math_directly(js: &Path) -> Result<()> {
+    let glue = fs::read_to_string(js).map_err(|e| format!("reading {}: {e}", js.display()))?;
+    let (out, bound) = direct_math(&glue);
+    if bound > 0 {
+        fs::write(js, out)?;
+    }
+    println!("{}: {bound} imports bound to Math directly", js.display());
+    Ok(())
+}
+
+/// [`bind_math_directly`]'s rewrite of the glue's text, and how many imports it bound.
+/// A wrapper is four lines: `KEY: function(ARGS) {`, `const ret = Math.NAME(ARGS);`,
+/// `return ret;`, `}` or `},`; anything else is kept as it is.
+fn direct_math(glue: &str) -> (String, usize) {
+    let lines: Vec<&str> = glue.split_inclusive('\n').collect();
+    let (mut out, mut bound, mut i) = (String::with_capacity(glue.len()), 0, 0);
+    while i < lines.len() {
+        if let Some(line) = lines.get(i..i + 4).and_then(math_wrapper) {
+            out.push_str(&line);
+            bound += 1;
+            i += 4;
+        } else {
+            out.push_str(lines[i]);
+            i += 1;
+        }
+    }
+    (out, bound)
+}
+
+/// The one line that replaces four lines of a `Math.NAME` wrapper, if they are one.
+fn math_wrapper(lines: &[&str]) -> Option<String> {
+    let [head, call, ret, close] = lines else {
+        return None;
+    };
+    let (key, args) = head
+        .trim_end()
+        .strip_suffix(") {")?
+        .split_once(": function(")?;
+    let name = call.trim().strip_prefix("const ret = Math.")?;
+    let name = name.strip_suffix(&format!("({args});"))?;
+    let comma = match close.trim() {
+        "}," => ",",
+        "}" => "",
+        _ => return None,
+    };
+    (BROWSER_MATH.contains(&name) && ret.trim() == "return ret;")
+        .then(|| format!("{key}: Math.{name}{comma}\n"))
+}
+
 /// Runs `wasm-opt -Oz --converge` in place if wasm-opt is available (`--converge`
 /// repeats the passes until the module stops shrinking: 116,044 -> 115,357 B gzipped
-/// when it was added), without the producers section. A wasm-opt failure keeps the
-/// unoptimised file and prints a warning.
+/// when it was added), without the producers section, after removing the exports of
+/// [`BROWSER_MATH`]. A wasm-opt failure keeps the unoptimised file and prints a warning.
 fn optimize(wasm: &Path) -> Result<()> {
     let Some(mut cmd) = tools::wasm_opt() else {
         return Ok(());
     };
     let tmp = wasm.with_extension("opt.wasm");
-    cmd.args(["-Oz", "--converge", "--strip-producers"])
+    cmd.arg("--remove-exports")
+        .arg(format!(
+            "--pass-arg=remove-exports@{}",
+            BROWSER_MATH.join(",")
+        ))
+        .args(["-Oz", "--converge", "--strip-producers"])
         .args(WASM_OPT_FEATURES)
         .arg(wasm)
         .arg("-o")
@@ -354,6 +418,55 @@ mod tests {
         assert_eq!(
             super::page_loads(html),
             ["style.css", "js/page.js", "pkg/a.wasm"]
+        );
+    }
+
+    /// BROWSER_MATH is the list of `browser_math!` in src/math.rs, in its order.
+    #[test]
+    fn browser_math_lists_src_math() {
+        let src = std::fs::read_to_string(crate::util::root().join("src/math.rs")).unwrap();
+        let (_, list) = src.split_once("browser_math! {\n").unwrap();
+        let (list, _) = list.split_once('}').unwrap();
+        let names: Vec<&str> = list
+            .lines()
+            .filter_map(|l| l.trim().split_once('(').map(|(name, _)| name))
+            .collect();
+        assert_eq!(names, super::BROWSER_MATH);
+    }
+
+    /// The Math wrappers become `Math.NAME`; any other import is kept as it is.
+    #[test]
+    fn math_imports_are_bound_directly() {
+        let glue = "        __wbg_atan2_8c: function(arg0, arg1) {
+            const ret = Math.atan2(arg0, arg1);
+            return ret;
+        },
+        __wbg_beginPath_ab: function(arg0) {
+            arg0.beginPath();
+        },
+        __wbg_random_1: function() {
+            const ret = Math.random();
+            return ret;
+        },
+        __wbg_sin_02: function(arg0) {
+            const ret = Math.sin(arg0);
+            return ret;
+        }
+";
+        let (out, bound) = super::direct_math(glue);
+        assert_eq!(bound, 2);
+        assert_eq!(
+            out,
+            "        __wbg_atan2_8c: Math.atan2,
+        __wbg_beginPath_ab: function(arg0) {
+            arg0.beginPath();
+        },
+        __wbg_random_1: function() {
+            const ret = Math.random();
+            return ret;
+        },
+        __wbg_sin_02: Math.sin
+"
         );
     }
 }
