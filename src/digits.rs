@@ -170,23 +170,23 @@ mod imp {
                 out.push_str(d);
                 out.extend(std::iter::repeat_n('0', p as usize - d.len()));
             } else {
-                out.push_str(&d[..p as usize]);
+                // ASCII digits, so this split never fails; `split_at_checked` rather than
+                // `&d[..p]`, whose panic message (`str::slice_error_fail`, with char and
+                // range `Debug` and the Unicode printable tables) would be linked.
+                let (int, frac) = d.split_at_checked(p as usize).unwrap_or((d, ""));
+                out.push_str(int);
                 out.push('.');
-                out.push_str(&d[p as usize..]);
+                out.push_str(frac);
             }
             out
         }
 
         /// Rust's `{x:e}`: `d.ddde-x`.
         fn sci(&self) -> String {
-            let d = &self.digits;
+            let (first, rest) = self.digits.split_at_checked(1).unwrap_or(("0", ""));
             let sign = if self.negative { "-" } else { "" };
-            let rest = if d.len() > 1 {
-                [".", &d[1..]].concat()
-            } else {
-                String::new()
-            };
-            [sign, &d[..1], &rest, "e", &(self.point - 1).to_string()].concat()
+            let dot = if rest.is_empty() { "" } else { "." };
+            [sign, first, dot, rest, "e", &(self.point - 1).to_string()].concat()
         }
     }
 }

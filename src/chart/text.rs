@@ -134,8 +134,8 @@ impl Text {
 
     /// A formatted number with its decimal point as the catalog's separator.
     pub fn decimal(&self, s: String) -> String {
-        match (self.entry("number.decimal"), s.find('.')) {
-            (Some(sep), Some(dot)) if sep != "." => [&s[..dot], sep, &s[dot + 1..]].concat(),
+        match (self.entry("number.decimal"), s.split_once('.')) {
+            (Some(sep), Some((int, frac))) if sep != "." => [int, sep, frac].concat(),
             _ => s,
         }
     }

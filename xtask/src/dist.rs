@@ -19,6 +19,19 @@ const LAB_WASM_FILE: &str = "projectile_lab.wasm";
 /// are removed before `wasm-opt` (so that it inlines them) and their imports in the glue
 /// are bound to `Math.NAME` itself ([`bind_math_directly`]).
 const BROWSER_MATH: &[&str] = &["sin", "cos", "tan", "atan", "atan2", "log", "pow", "cbrt"];
+/// The passes (measured on the widget's wasm, gzipped, 2026-12-24; docs/performance.md):
+/// `-Oz --converge` (repeats until the module stops shrinking: 116,044 -> 115,357 B when
+/// it was added); `--low-memory-unused` (rustc's stack is the first MiB of memory, so no
+/// pointer plus offset lands in its lowest KiB: load and store offsets fold, -1,362 B);
+/// `--flatten --rereloop` and `-Oz` again (the control flow rebuilt, -213 B).
+const WASM_OPT_PASSES: &[&str] = &[
+    "--low-memory-unused",
+    "-Oz",
+    "--flatten",
+    "--rereloop",
+    "-Oz",
+    "--converge",
+];
 const WASM_OPT_FEATURES: &[&str] = &[
     "--enable-bulk-memory",
     "--enable-nontrapping-float-to-int",
@@ -181,10 +194,8 @@ fn math_wrapper(lines: &[&str]) -> Option<String> {
         .then(|| format!("{key}: Math.{name}{comma}\n"))
 }
 
-/// Runs `wasm-opt -Oz --converge` in place if wasm-opt is available (`--converge`
-/// repeats the passes until the module stops shrinking: 116,044 -> 115,357 B gzipped
-/// when it was added), without the producers section, after removing the exports of
-/// [`BROWSER_MATH`]. A wasm-opt failure keeps the unoptimised file and prints a warning.
+/// Runs `wasm-opt` with [`WASM_OPT_PASSES`] in place if wasm-opt is available, without
+/// the producers section, after removing the exports of [`BROWSER_MATH`]. A wasm-opt failure keeps the unoptimised file and prints a warning.
 fn optimize(wasm: &Path) -> Result<()> {
     let Some(mut cmd) = tools::wasm_opt() else {
         return Ok(());
@@ -195,7 +206,8 @@ fn optimize(wasm: &Path) -> Result<()> {
             "--pass-arg=remove-exports@{}",
             BROWSER_MATH.join(",")
         ))
-        .args(["-Oz", "--converge", "--strip-producers"])
+        .args(WASM_OPT_PASSES)
+        .arg("--strip-producers")
         .args(WASM_OPT_FEATURES)
         .arg(wasm)
         .arg("-o")
