@@ -1,17 +1,17 @@
 //! On wasm32, the C math functions that `f64`'s methods call for `sin`, `cos`, `tan`,
-//! `atan`, `atan2`, `ln`, `powf` and `cbrt` are the browser's `Math` functions, not
+//! `atan`, `atan2`, `ln` and `powf` are the browser's `Math` functions, not
 //! compiler-builtins' port of musl's libm.
 //!
 //! Why: libm was 14,183 B of the wasm before `wasm-opt` (`twiggy top` of the
 //! `--keep-debug` build), 8,509 B of it sin, cos and tan with their argument reduction
-//! (`rem_pio2_large` alone 3,979 B) and 2,179 B `pow`. With these eight from the browser
+//! (`rem_pio2_large` alone 3,979 B) and 2,179 B `pow`. With these from the browser
 //! the wasm is 114,244 -> 109,469 B gzipped and the page 153,167 -> 148,546 B (`cargo
 //! xtask dist`; docs/performance.md). A call of the browser's function costs more than
 //! libm's in the wasm (V8 calls it as an import: no inlining), so the hot ones stay
 //! libm's: `tanh`, `cosh`, `sinh`, `exp`, `expm1`, `log1p` and `hypot` (the quadrature,
 //! the sweep and `asinh`: 64,000 of the 90,000 calls of one `solve()`). With those from
 //! the browser too the wasm was 108,163 B, but a V0 step took 22 % longer and `solve()`
-//! 65 %; with these eight, the steps are as fast (within the noise) and `solve()` takes
+//! 65 %; with these, the steps are as fast (within the noise) and `solve()` takes
 //! about 0.3 ms (20 %) longer.
 //!
 //! How: the compiler-builtins symbols are weak on wasm32, so a `#[no_mangle]` function
@@ -50,5 +50,4 @@ browser_math! {
     atan2(y, x);
     log(x);
     pow(x, y);
-    cbrt(x);
 }

@@ -121,6 +121,26 @@ fn solve_returns_the_schema_and_the_native_numbers() {
     assert_eq!(format!("{:.1}", num(&s, "asymptote.analytic")), "293.9");
 }
 
+/// The boundary's JSON (`web::to_js`) keeps what serde-wasm-bindgen gave: a `None` is a
+/// field that is there and `undefined` (not JSON's `null`), and a number the same f64.
+#[wasm_bindgen_test]
+fn solve_gives_none_as_an_undefined_field() {
+    // `cargo run --example solve -- 1 45 0.00001`: "asymptote": {..., "formula13": null}.
+    let params = obj(&[
+        ("v0", 1.0.into()),
+        ("theta0", 45.0.into()),
+        ("k", 0.00001.into()),
+    ]);
+    let s = solve(params).expect("solves");
+    let asymptote = get(&s, "asymptote");
+    assert!(Reflect::has(&asymptote, &"formula13".into()).unwrap());
+    assert!(get(&s, "asymptote.formula13").is_undefined());
+    assert!(num(&s, "asymptote.exact").is_finite());
+    let direct = projectile_widget::solution::solve(1.0, 45.0, 0.00001, 9.81, &[]).expect("solves");
+    assert_eq!(num(&s, "asymptote.exact"), direct.asymptote.exact);
+    assert_eq!(num(&s, "apex.exact.t"), direct.apex.exact.t);
+}
+
 /// A world without air (`air: "moon"`) and rho = 0 are the vacuum flight, not
 /// an error: L = V0^2 sin(2 theta0) / g = 100^2 / 1.62 = 6172.8 m.
 #[wasm_bindgen_test]

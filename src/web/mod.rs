@@ -72,9 +72,73 @@ fn js<T>(r: Result<T, Fault>) -> Result<T, JsValue> {
     r.map_err(|f| js_error(&f))
 }
 
+/// Every answer of the boundary as a JS value: the serde schema written as JSON by
+/// serde_json, `JSON.parse`d, then every `null` made `undefined` ([`undefine`]). So a
+/// value is what serde-wasm-bindgen made of it: `None` an `undefined` field (present),
+/// a number the same f64 (written by the browser's `String(x)`, which `JSON.parse` reads
+/// back exactly). A NaN or an infinity, which JSON cannot hold (serde_json writes `null`),
+/// is `undefined` where serde-wasm-bindgen gave the number: the page shows a dash for
+/// either (`isNum` in `js/format.js`), and no answer holds one (the e2e checks). Why not
+/// serde-wasm-bindgen: with it the wasm was 2,292 B gzipped larger (its serializer, its
+/// field-name cache in a `HashMap`, and their imports; `cargo xtask dist`, 2026-12-24).
 fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsValue> {
-    serde_wasm_bindgen::to_value(value)
-        .map_err(|e| fault("result", Reason::WrongType, &e.to_string()))
+    let mut out = Vec::new();
+    let mut json = serde_json::Serializer::with_formatter(&mut out, JsNumbers);
+    value
+        .serialize(&mut json)
+        .map_err(|_| fault("result", Reason::WrongType, "the result has no JSON form"))?;
+    let parsed = js_sys::JSON::parse(&String::from_utf8_lossy(&out))?;
+    if parsed.is_null() {
+        return Ok(JsValue::UNDEFINED); // a `None` answer (`probe(None)`)
+    }
+    undefine(&parsed);
+    Ok(parsed)
+}
+
+/// serde_json's JSON with each f64 as the browser writes it (shortest round trip), so
+/// that no float printer is linked into the wasm (as `crate::digits`), and each integer
+/// by core's `Display`, which the wasm has anyway (serde_json's own, itoa, is not linked).
+struct JsNumbers;
+
+/// `fn write_u32(...)` and its kin, by `Display`.
+macro_rules! integers_by_display {
+    ($($name:ident: $t:ty),+) => {
+        $(
+            fn $name<W: ?Sized + std::io::Write>(&mut self, w: &mut W, x: $t) -> std::io::Result<()> {
+                w.write_all(x.to_string().as_bytes())
+            }
+        )+
+    };
+}
+
+impl serde_json::ser::Formatter for JsNumbers {
+    integers_by_display!(write_i8: i8, write_i16: i16, write_i32: i32, write_i64: i64,
+        write_u8: u8, write_u16: u16, write_u32: u32, write_u64: u64);
+
+    fn write_f64<W: ?Sized + std::io::Write>(&mut self, w: &mut W, x: f64) -> std::io::Result<()> {
+        // Only finite numbers come here: serde_json writes `null` for the others.
+        let text = js_sys::Number::from(x).to_string_with_radix(10);
+        w.write_all(String::from(text.unwrap_or_default()).as_bytes())
+    }
+    fn write_f32<W: ?Sized + std::io::Write>(&mut self, w: &mut W, x: f32) -> std::io::Result<()> {
+        self.write_f64(w, f64::from(x))
+    }
+}
+
+/// Makes every `null` below `v` (an object's field, an array's element) `undefined`,
+/// keeping the key: what serde-wasm-bindgen gave for `None` and `()`.
+fn undefine(v: &JsValue) {
+    if !v.is_object() {
+        return;
+    }
+    for key in Object::keys(v.unchecked_ref::<Object>()).iter() {
+        let field = Reflect::get(v, &key).unwrap_or(JsValue::UNDEFINED);
+        if field.is_null() {
+            let _ = Reflect::set(v, &key, &JsValue::UNDEFINED);
+        } else {
+            undefine(&field);
+        }
+    }
 }
 
 /// A JS value as the parameters read it.
@@ -274,4 +338,65 @@ forward! {
     read flight_at(t: f64);
     read probe_reading();
     read points(n: usize);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use wasm_bindgen_test::wasm_bindgen_test;
+
+    #[derive(serde::Serialize)]
+    struct Odd {
+        nan: f64,
+        inf: f64,
+        minus_inf: f64,
+        none: Option<f64>,
+        sum: f64,
+        tiny: f64,
+        count: u64,
+        minus: i32,
+        list: Vec<Option<f64>>,
+        text: &'static str,
+    }
+
+    fn field(v: &JsValue, key: &str) -> JsValue {
+        assert!(Reflect::has(v, &key.into()).unwrap(), "{key} is there");
+        Reflect::get(v, &key.into()).unwrap()
+    }
+
+    /// What serde-wasm-bindgen gave, but NaN and the infinities (which JSON cannot hold):
+    /// `undefined`.
+    #[wasm_bindgen_test]
+    fn to_js_keeps_the_numbers_and_makes_none_undefined() {
+        let v = to_js(&Odd {
+            nan: f64::NAN,
+            inf: f64::INFINITY,
+            minus_inf: f64::NEG_INFINITY,
+            none: None,
+            sum: 0.1 + 0.2,
+            tiny: -5e-324,
+            count: u64::MAX,
+            minus: -42,
+            list: vec![None, Some(2.5)],
+            text: "a \"b\" 45°\n",
+        })
+        .unwrap();
+        assert!(to_js(&None::<f64>).unwrap().is_undefined());
+        assert!(field(&v, "nan").is_undefined());
+        assert!(field(&v, "inf").is_undefined());
+        assert!(field(&v, "minus_inf").is_undefined());
+        assert!(field(&v, "none").is_undefined());
+        assert_eq!(field(&v, "sum").as_f64(), Some(0.1 + 0.2));
+        assert_eq!(field(&v, "tiny").as_f64(), Some(-5e-324));
+        assert_eq!(field(&v, "count").as_f64(), Some(u64::MAX as f64));
+        assert_eq!(field(&v, "minus").as_f64(), Some(-42.0));
+        let list = field(&v, "list");
+        assert_eq!(Array::from(&list).length(), 2);
+        assert!(field(&list, "0").is_undefined());
+        assert_eq!(field(&list, "1").as_f64(), Some(2.5));
+        assert_eq!(
+            field(&v, "text").as_string().as_deref(),
+            Some("a \"b\" 45°\n")
+        );
+    }
 }

@@ -18,7 +18,7 @@ const LAB_WASM_FILE: &str = "projectile_lab.wasm";
 /// wasm32 (its `browser_math!` list; a test below compares the two). Their wasm exports
 /// are removed before `wasm-opt` (so that it inlines them) and their imports in the glue
 /// are bound to `Math.NAME` itself ([`bind_math_directly`]).
-const BROWSER_MATH: &[&str] = &["sin", "cos", "tan", "atan", "atan2", "log", "pow", "cbrt"];
+const BROWSER_MATH: &[&str] = &["sin", "cos", "tan", "atan", "atan2", "log", "pow"];
 /// The passes (measured on the widget's wasm, gzipped, 2026-12-24; docs/performance.md):
 /// `-Oz --converge` (repeats until the module stops shrinking: 116,044 -> 115,357 B when
 /// it was added); `--low-memory-unused` (rustc's stack is the first MiB of memory, so no
