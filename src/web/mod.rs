@@ -79,7 +79,7 @@ fn js<T>(r: Result<T, Fault>) -> Result<T, JsValue> {
 /// back exactly). A NaN or an infinity, which JSON cannot hold (serde_json writes `null`),
 /// is `undefined` where serde-wasm-bindgen gave the number: the page shows a dash for
 /// either (`isNum` in `js/format.js`), and no answer holds one (the e2e checks). Why not
-/// serde-wasm-bindgen: with it the wasm was 2,292 B gzipped larger (its serializer, its
+/// serde-wasm-bindgen: with it the wasm was 2,373 B gzipped larger (its serializer, its
 /// field-name cache in a `HashMap`, and their imports; `cargo xtask dist`, 2026-12-24).
 fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsValue> {
     let mut out = Vec::new();
