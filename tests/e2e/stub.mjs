@@ -22,6 +22,7 @@ export class Widget {
       working: { alpha1: NaN, b3: { re: NaN, im: 1 } },
     };
   }
+  set_visible() { return false; }
   set_pixel_ratio() {}
   set_dark() {}
   defer() {}

@@ -62,3 +62,27 @@ export function errorText(e, text) {
   const s = String(e);
   return s && s !== "[object Object]" ? s : text.t("alert.unknown_error");
 }
+
+/**
+ * Back to the event loop: what follows runs as a task of its own, so that the page's start
+ * is several short tasks rather than one long one (scheduler.yield() where the browser has it).
+ */
+export function nextTask() {
+  if (typeof globalThis.scheduler?.yield === "function") return globalThis.scheduler.yield();
+  return new Promise((ok) => {
+    const channel = new MessageChannel();
+    channel.port1.onmessage = () => ok();
+    channel.port2.postMessage(0);
+  });
+}
+
+/**
+ * After the next frame's style and layout (a task after its requestAnimationFrame), or after
+ * `ms` when no frame comes (a hidden page): what reads sizes then finds the layout done.
+ */
+export function afterFrame(ms = 100) {
+  return new Promise((ok) => {
+    requestAnimationFrame(() => setTimeout(ok, 0));
+    setTimeout(ok, ms);
+  });
+}

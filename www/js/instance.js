@@ -7,7 +7,7 @@ import { newWidget, wasmFailed, wasmLost, wasmRestarted } from "./after-trap.js"
 import { watchContexts } from "./contexts.js";
 import { Controls } from "./controls.js";
 import { once } from "./demand.js";
-import { Scope, errorText } from "./dom.js";
+import { Scope, afterFrame, errorText, nextTask } from "./dom.js";
 import { fmtAngle } from "./format.js";
 import { LazyCharts } from "./lazy.js";
 import { widgetMarkup } from "./markup.js";
@@ -57,11 +57,14 @@ export class Instance {
     this.root.dataset.state = "loading";
     // The catalog first (English is built in; another language is one import), then the DOM.
     this.pending = new Map(); // problems reported before the DOM exists, by parameter
-    loadText(locale).catch(() => english).then((text) => {
+    // The DOM is built in a task of its own, after the modules' evaluation (the page's start is
+    // short tasks: docs/performance.md, "The start in short tasks").
+    loadText(locale).catch(() => english).then(async (text) => {
+      await nextTask();
       if (this.destroyed) return;
       this.text = text;
       try {
-        this.build();
+        await this.build();
       } catch (e) {
         this.root.dataset.state = "error";
         this.readyResolve(false);
@@ -76,12 +79,16 @@ export class Instance {
     return this.scope.destroyed;
   }
 
-  build() {
+  /** The widget's DOM parsed, then (in a task of its own) put in and wired; then start(). */
+  async build() {
     const { scope, text } = this;
     ensureStylesheet();
     this.root.lang = text.code;
     const tpl = document.createElement("template");
     tpl.innerHTML = widgetMarkup((n) => scope.id(n), this.charts, text);
+    // Parsed into the template (inert, never painted half made); put in and wired in the next task.
+    await nextTask();
+    if (this.destroyed) return;
     this.root.replaceChildren(tpl.content);
     this.canvases = Object.fromEntries(this.charts.map((c) => [c, scope.$(`canvas[data-chart="${c}"]`)]));
     this.messages = new Messages(scope, text);
@@ -124,11 +131,16 @@ export class Instance {
     // A module that never arrives (a request that hangs) is said, not left at "loading".
     const slow = this.scope.later(() => this.messages.alert("load", { title: text.t("alert.slow_load.title"), text: text.t("alert.slow_load.text") }), SLOW_LOAD_MS);
     try {
+      const laidOut = afterFrame(); // the DOM just built is laid out by the browser's own frame
       const wasm = await loadWasm(text);
+      await laidOut;
       if (this.destroyed) return;
       this.scope.cancel(slow);
       this.messages.alert("load", null);
       this.widget = newWidget(this, wasm);
+      this.starting = true; // until the first drawing: frames wait for it (frame())
+      await nextTask();
+      if (this.destroyed) return;
     } catch (e) {
       if (this.destroyed) return;
       this.scope.cancel(slow);
@@ -157,17 +169,42 @@ export class Instance {
     this.deferred = true;
     this.root.dataset.deferred = "";
     this.widget.defer();
+    // The first set() computes and draws nothing; each chart on screen is then drawn in a
+    // task of its own, the trajectory first, and `ready` comes with the first of them.
+    const onScreen = this.charts.filter((c) => this.lazy.seen.get(c)).sort((a, b) => (b === "trajectory") - (a === "trajectory"));
+    for (const c of onScreen) this.lazy.hide(c);
     this.compute();
     if (!this.result) this.root.dataset.state = "error";
+    else {
+      for (const [i, c] of onScreen.entries()) {
+        await nextTask();
+        if (this.destroyed) return;
+        if (!this.widget) break; // the wasm restarts (after-trap.js draws again)
+        this.firstDraw(c);
+        if (i === 0) this.readyResolve(true);
+      }
+    }
     this.readyResolve(Boolean(this.result));
+    this.starting = false;
+    if (this.missed !== undefined) this.frame(this.missed); // a change or a resize while starting
     requestAnimationFrame(() => this.scope.later(() => this.settle(), 0));
     this.scope.later(() => this.settle(), 1000);
   }
 
+  /** The first drawing of chart `c`, on screen (start()): what lazy.js would draw, an error said. */
+  firstDraw(c) {
+    try {
+      this.widget.set_visible(c, this.lazy.seen.get(c) !== false);
+    } catch (e) {
+      this.reportCalcError(e);
+    }
+  }
+
   /**
-   * What the first drawing left out (widget.defer()): the best angle, into the result (the
-   * object the first change was told with) and its readouts, and the stale charts on
-   * screen. Then [data-deferred] goes (tests that compare these wait for that).
+   * What a drawing left out (widget.defer()): the best angle, into the result (the object
+   * the first change was told with, or is told with now) and its readouts, and the stale
+   * charts on screen. Then [data-deferred] goes (tests that compare these wait for that),
+   * and a change after the first is told.
    */
   settle() {
     if (!this.deferred) return;
@@ -185,6 +222,9 @@ export class Instance {
       this.reportCalcError(e);
     }
     delete this.root.dataset.deferred;
+    const told = this.told;
+    this.told = null;
+    if (told) this.tell(told);
   }
 
   /** Canvas contexts lost and restored (contexts.js): say so, then redraw everything. */
@@ -243,6 +283,11 @@ export class Instance {
   }
 
   frame(resized) {
+    if (this.starting) {
+      this.missed = Boolean(this.missed || resized); // start() runs it when it is done
+      return;
+    }
+    this.missed = undefined;
     if (!this.widget) return;
     const scale = this.presentation && this.presentation.presenting ? this.presentScale(this.root.clientWidth) : 1;
     if (resized || scale !== this.scale) this.widget.set_pixel_ratio(this.surface.pixelRatio * scale);
@@ -289,6 +334,11 @@ export class Instance {
   compute() {
     // A change before the first one is settled: settle it first, so that each is told once, in order.
     if (this.deferred && this.result) this.settle();
+    // After the first drawing every change defers too: its frame draws the charts on screen
+    // and the readouts; the best angle and the charts that need the x_as(θ0) sweep come in
+    // the task after it (settle()), and the change is told then, complete.
+    const later = !this.deferred;
+    if (later) this.widget.defer();
     const params = stateOf(this.state);
     const active = () => {
       const el = document.activeElement;
@@ -302,6 +352,7 @@ export class Instance {
       const refused = { ...this.state }; // a ball's message names the values refused
       // Back to the last valid launch; before the first there is none, and the values stay
       // as they are, so that the next edit builds on them.
+      if (later) this.settleWidget(); // the last good launch's charts, drawn in full
       if (this.result) Object.assign(this.state, this.lastGood);
       this.controls.sync(active());
       this.reportCalcError(e, refused); // after sync(), which clears the fields' errors
@@ -329,9 +380,31 @@ export class Instance {
     this.flight?.relaunch();
     this.showClock();
     this.results?.table();
-    this.messages.announce(() => this.result && !this.quiet && liveSummary(text, this.result));
     this.root.dataset.state = "ready";
-    this.notify({ params: { ...params }, result: r });
+    const told = { params: { ...params }, result: r };
+    if (!later) {
+      this.tell(told);
+      return;
+    }
+    this.deferred = true;
+    this.root.dataset.deferred = "";
+    this.told = told;
+    this.scope.later(() => this.settle(), 0);
+  }
+
+  /** Announce a change in the live region and tell the caller (onChange, projectile-change). */
+  tell(detail) {
+    this.messages.announce(() => this.result && !this.quiet && liveSummary(this.text, this.result));
+    this.notify(detail);
+  }
+
+  /** widget.settle() after a refused change: no best angle to fill in, the stale charts drawn. */
+  settleWidget() {
+    try {
+      this.widget?.settle();
+    } catch {
+      // a trap: the guard restarts the wasm; a drawing error: the next redraw reports it
+    }
   }
 
   /** The flight's clock, which updateReadouts() leaves blank: its time, or 0 before the flight loads. */

@@ -49,6 +49,15 @@ export class LazyCharts {
     }
   }
 
+  /** Draw `chart` nothing for now, whatever is on screen (the next tell() or show() draws it). */
+  hide(chart) {
+    try {
+      this.widget()?.set_visible(chart, false);
+    } catch {
+      // as above
+    }
+  }
+
   /** A fresh Widget (after a restart): tell it what is on screen. */
   apply() {
     for (const [chart, visible] of this.seen) this.tell(chart, visible);
