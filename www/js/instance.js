@@ -134,6 +134,7 @@ export class Instance {
       const laidOut = afterFrame(); // the DOM just built is laid out by the browser's own frame
       const wasm = await loadWasm(text);
       await laidOut;
+      await nextTask(); // the wasm's instantiation and the Widget in tasks of their own
       if (this.destroyed) return;
       this.scope.cancel(slow);
       this.messages.alert("load", null);
@@ -170,19 +171,27 @@ export class Instance {
     this.root.dataset.deferred = "";
     this.widget.defer();
     // The first set() computes and draws nothing; each chart on screen is then drawn in a
-    // task of its own, the trajectory first, and `ready` comes with the first of them.
+    // task of its own, the trajectory first with the readouts, and `ready` comes with it.
     const onScreen = this.charts.filter((c) => this.lazy.seen.get(c)).sort((a, b) => (b === "trajectory") - (a === "trajectory"));
     for (const c of onScreen) this.lazy.hide(c);
-    this.compute();
-    if (!this.result) this.root.dataset.state = "error";
+    const show = this.compute(true);
+    if (!show) this.root.dataset.state = "error";
     else {
-      for (const [i, c] of onScreen.entries()) {
+      // The first chart, then the readouts, in one task (one paint): the canvases draw on a
+      // layout the readouts have not changed yet (a canvas font reads the styles).
+      let shown = false;
+      for (const c of onScreen) {
         await nextTask();
         if (this.destroyed) return;
         if (!this.widget) break; // the wasm restarts (after-trap.js draws again)
         this.firstDraw(c);
-        if (i === 0) this.readyResolve(true);
+        if (!shown) {
+          shown = true;
+          show();
+          this.readyResolve(true);
+        }
       }
+      if (!shown) show();
     }
     this.readyResolve(Boolean(this.result));
     this.starting = false;
@@ -330,8 +339,12 @@ export class Instance {
     this.messages.calcError(e, state, !this.result);
   }
 
-  /** Push the current state to the widget; on failure restore the last good state. */
-  compute() {
+  /**
+   * Push the current state to the widget; on failure restore the last good state. With
+   * `hold`, what shows the result (readouts, descriptions, the change told) is returned, to be
+   * run later (start()), and undefined when the state was refused.
+   */
+  compute(hold = false) {
     // A change before the first one is settled: settle it first, so that each is told once, in order.
     if (this.deferred && this.result) this.settle();
     // After the first drawing every change defers too: its frame draws the charts on screen
@@ -367,6 +380,14 @@ export class Instance {
       this.controls.sync(active(), true); // an attribute's or a field's error stays
     }
     this.lastGood = { ...this.state };
+    const show = () => this.show(r, params, later);
+    if (hold) return show;
+    show();
+    return undefined;
+  }
+
+  /** The result `r` of `params` in the readouts, the descriptions and the controls; told now or after settle(). */
+  show(r, params, later) {
     const { scope, text } = this;
     const vacuum = Boolean(r && r.vacuum);
     this.root.dataset.mode = vacuum ? "vacuum" : this.state.ball ? "ball" : "k";
