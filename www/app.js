@@ -4,7 +4,7 @@
 // Rule: nothing from the URL ever becomes HTML. Every value is validated before
 // it reaches the widget (js/url.js); messages are written with textContent, and the
 // page's own words come from the catalog through text.html (escaped).
-import { mount } from "./widget.js";
+import { mount } from "./js/mount.js";
 import { chooseLocale } from "./js/locale.js";
 import { LOCALES } from "./js/locales.js";
 import { DEFAULTS } from "./js/params.js";

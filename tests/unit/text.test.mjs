@@ -167,7 +167,7 @@ test("index.html preloads every module of www/js (the module graph arrives in on
   const preloaded = new Set([...html.matchAll(/<link rel="modulepreload" href="([^"]+)">/g)].map((m) => m[1]));
   const modules = readdirSync(join(ROOT, "www/js")).filter((f) => f.endsWith(".js")).map((f) => `js/${f}`);
   assert.deepEqual(modules.filter((m) => !preloaded.has(m)), []);
-  for (const m of ["widget.js", "i18n/en.js", "pkg/projectile_widget.js"]) assert.ok(preloaded.has(m), m);
+  for (const m of ["js/mount.js", "i18n/en.js", "pkg/projectile_widget.js"]) assert.ok(preloaded.has(m), m);
 });
 
 test("language-neutral math (the working panel's symbols) renders with the same notation, escaped", () => {

@@ -4,11 +4,10 @@
 // element fires the page's "projectile-change" event. Light DOM, so the host page's CSS
 // and CSP apply. A bad attribute shows the same inline alert as a bad typed value, and
 // throws nothing.
+import { SHOW_PROBLEM } from "./mount.js";
 import { FLAGS, PARAM, PARAM_NAMES, checkValue, parseCharts, parseFlag, parseNumber } from "./params.js";
 
 export const TAG = "projectile-widget";
-/** The handle's hook that shows a problem {param, reason, …} in the widget (widget.js). */
-export const SHOW_PROBLEM = Symbol("show a problem");
 
 const NAMES = [...PARAM_NAMES, ...FLAGS];
 
