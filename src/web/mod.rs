@@ -230,23 +230,22 @@ impl Widget {
 
 /// `Widget` methods that are the [`Core`] method of their name (see its doc), with its
 /// answer as a JS value: `draw` ones draw on the page's canvases, `read` ones only read,
-/// and `mut` ones change the state only (their answer is `undefined`).
+/// and `mut` ones change the state only, with no answer.
 macro_rules! forward {
     ($($(#[$m:meta])* $kind:ident $name:ident($($a:ident: $t:ty),*);)*) => {$(
         #[wasm_bindgen]
         impl Widget {
             $(#[$m])*
-            pub fn $name(&mut self, $($a: $t),*) -> Result<JsValue, JsValue> {
+            pub fn $name(&mut self, $($a: $t),*) -> forward!(@answer $kind) {
                 forward!(@$kind self.$name($($a),*))
             }
         }
     )*};
     (@draw $s:ident.$name:ident($($a:ident),*)) => { to_js(&$s.with(|c, p| c.$name($($a,)* p))?) };
     (@read $s:ident.$name:ident($($a:ident),*)) => { to_js(&$s.core.$name($($a),*)) };
-    (@mut $s:ident.$name:ident($($a:ident),*)) => {{
-        $s.core.$name($($a),*);
-        Ok(JsValue::UNDEFINED)
-    }};
+    (@mut $s:ident.$name:ident($($a:ident),*)) => { $s.core.$name($($a),*) };
+    (@answer mut) => { () };
+    (@answer $kind:ident) => { Result<JsValue, JsValue> };
 }
 
 #[wasm_bindgen]
