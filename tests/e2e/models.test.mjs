@@ -157,6 +157,24 @@ test("the rows give every model's value and error against exact as the native so
   assert.doesNotMatch(await page.textContent("[data-models]"), /NaN|Infinity|undefined/);
 }));
 
+test("closed, the panel's rows still follow the launch: its readouts equal solve()'s after a change", () => withPage(env, { path: "" }, async ({ page }) => {
+  await openModels(page);
+  await page.click('[data-action="models"]'); // closed again
+  await page.waitForSelector("[data-models][hidden]", { state: "attached" });
+  const before = await page.textContent('[data-readout="models.paper11.h"]');
+  await page.fill('input[name="theta0"][type="text"]', "80");
+  await page.keyboard.press("Enter");
+  const want = await page.evaluate(async () => (await (await import("/widget.js")).solve({ v0: 120, theta0: 80, k: 0.000625, g: 9.81, h0: 0 })).models);
+  await page.waitForFunction((h) => document.querySelector('[data-readout="models.paper11.h"]').textContent !== h, before);
+  for (const [key, est] of Object.entries(want)) {
+    for (const q of COLUMNS) {
+      const fmt = q === "bestTheta0" ? fmtAngle : fmtMeasure;
+      const value = (await page.textContent(`[data-readout="models.${key}.${q}"]`)).trim();
+      assert.equal(value, est[q] === undefined ? "—" : fmt(est[q]), `${key}.${q} at θ0 = 80°, the panel closed`);
+    }
+  }
+}));
+
 test("'not valid here' outside a model's claim and where its formula breaks, values kept", () => withPage(env, { path: "?v0=1&k=0.00001" }, async ({ page }) => {
   await openModels(page);
   // V0√k = 0.0032: (13)'s x_as lies before its own L; it is shown, and marked.

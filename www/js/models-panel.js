@@ -181,9 +181,10 @@ class ModelsPanel {
     if (gives.some(({ key }) => key === keep)) this.model.value = keep;
   }
 
-  /** The rows for the current launch, the overlay and the map's mark. */
+  /** The rows for the current launch, the overlay and the map's mark (these two while open). */
   async refresh() {
-    if (this.root.hidden) return;
+    // Closed, the rows still follow the launch (their readouts are solve() paths that scripts
+    // read); what draws waits for the panel to be open (drawOverlay, drawMapNow).
     const r = this.inst.result;
     const vacuum = !r || Boolean(r.vacuum);
     this.noair.hidden = !vacuum;
