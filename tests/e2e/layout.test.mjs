@@ -134,6 +134,8 @@ test("the page's embed snippet in a 760, 839 and 1000 px column, in English and 
     for (const locale of ["en", "de"]) {
       await gotoReady(env, s.page, `?v0=80&theta0=30&locale=${locale}`);
       await s.page.click("[data-action=copy-embed]");
+      // The code is written once its words are in (i18n-more/, loaded on first use).
+      await s.page.waitForFunction(() => / height="\d+"/.test(document.querySelector("textarea[name=embed-code]").value));
       const code = await s.page.inputValue("textarea[name=embed-code]");
       const height = Number(code.match(/ height="(\d+)"/)[1]);
       const src = new URL(code.match(/src="([^"]+)"/)[1].replace(/&amp;/g, "&"));
