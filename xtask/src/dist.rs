@@ -22,16 +22,10 @@ const BROWSER_MATH: &[&str] = &["sin", "cos", "tan", "atan", "atan2", "log", "po
 /// The passes (measured on the widget's wasm, gzipped, 2026-12-24; docs/performance.md):
 /// `-Oz --converge` (repeats until the module stops shrinking: 116,044 -> 115,357 B when
 /// it was added); `--low-memory-unused` (rustc's stack is the first MiB of memory, so no
-/// pointer plus offset lands in its lowest KiB: load and store offsets fold, -1,362 B);
-/// `--flatten --rereloop` and `-Oz` again (the control flow rebuilt, -213 B).
-const WASM_OPT_PASSES: &[&str] = &[
-    "--low-memory-unused",
-    "-Oz",
-    "--flatten",
-    "--rereloop",
-    "-Oz",
-    "--converge",
-];
+/// pointer plus offset lands in its lowest KiB: load and store offsets fold, -1,362 B).
+/// `--flatten --rereloop -Oz` after them was -213 B on branch wasm-size alone and +91 B
+/// on the merged main (137,875 against 137,784 B for the page): not kept.
+const WASM_OPT_PASSES: &[&str] = &["--low-memory-unused", "-Oz", "--converge"];
 const WASM_OPT_FEATURES: &[&str] = &[
     "--enable-bulk-memory",
     "--enable-nontrapping-float-to-int",
