@@ -1,13 +1,12 @@
 // One widget: its state, its DOM, its wasm Widget, and the modules that compose it
 // (controls, probe, kept flights, the flight in motion, presentation, export, readouts,
-// messages, the surface). mount() in ../widget.js creates it. The modules the first view
+// messages, the surface). mount() in ./mount.js creates it; start.js starts it. The modules the first view
 // does not run (the flight, kept flights, presentation, zoom, export, the lab) load on
 // first use (when-used.js, demand.js); what follows a trap is after-trap.js's.
-import { newWidget, wasmFailed, wasmLost, wasmRestarted } from "./after-trap.js";
 import { watchContexts } from "./contexts.js";
 import { Controls } from "./controls.js";
 import { once } from "./demand.js";
-import { Scope, afterFrame, errorText, nextTask } from "./dom.js";
+import { Scope, errorText, nextTask } from "./dom.js";
 import { fmtAngle } from "./format.js";
 import { LazyCharts } from "./lazy.js";
 import { widgetMarkup } from "./markup.js";
@@ -18,7 +17,8 @@ import { liveSummary, updateDescriptions, updateReadouts } from "./readouts.js";
 import { Surface } from "./surface.js";
 import { unlocked } from "./task.js";
 import { english, loadText } from "./text.js";
-import { ensureStylesheet, loadWasm, watchWasm } from "./wasm.js";
+import { startWidget } from "./start.js";
+import { ensureStylesheet } from "./wasm.js";
 import { wireAudio, wireLab, wireOnDemand, wireResults, wireZoom } from "./when-used.js";
 
 /** The parameters and flags of a state, as get() returns them (and set() takes back). */
@@ -26,9 +26,6 @@ export const stateOf = (s) => ({
   ...launchParams(s),
   ...Object.fromEntries(FLAGS.map((n) => [n, Boolean(s[n])])),
 });
-
-/** After this long without the wasm, the widget says it is still loading (ms). */
-export const SLOW_LOAD_MS = 4000;
 
 export class Instance {
   constructor(element, { values, charts, onChange, locale, locked = [], task = null }) {
@@ -126,87 +123,9 @@ export class Instance {
     this.start();
   }
 
-  async start() {
-    const { text } = this;
-    // A module that never arrives (a request that hangs) is said, not left at "loading".
-    const slow = this.scope.later(() => this.messages.alert("load", { title: text.t("alert.slow_load.title"), text: text.t("alert.slow_load.text") }), SLOW_LOAD_MS);
-    try {
-      const laidOut = afterFrame(); // the DOM just built is laid out by the browser's own frame
-      const wasm = await loadWasm(text);
-      await laidOut;
-      await nextTask(); // the wasm's instantiation and the Widget in tasks of their own
-      if (this.destroyed) return;
-      this.scope.cancel(slow);
-      this.messages.alert("load", null);
-      this.widget = newWidget(this, wasm);
-      this.starting = true; // until the first drawing: frames wait for it (frame())
-      await nextTask();
-      if (this.destroyed) return;
-    } catch (e) {
-      if (this.destroyed) return;
-      this.scope.cancel(slow);
-      this.root.dataset.state = "error";
-      this.messages.alert("load", { title: text.t("alert.load.title"), text: text.t("alert.load.text", { error: errorText(e, text) }) });
-      this.controls.setDisabled(true);
-      for (const el of this.scope.$$("[data-desc]")) el.textContent = text.t("chart.unavailable");
-      this.readyResolve(false);
-      return;
-    }
-    this.unwatch = watchWasm({
-      lost: () => wasmLost(this),
-      restarted: (mod) => wasmRestarted(this, mod),
-      failed: () => wasmFailed(this),
-    });
-    this.scope.cleanups.push(() => this.unwatch());
-    this.watchContexts();
-    this.surface.watch();
-    this.surface.sizeDirty = false;
-    this.surface.resize(); // backing stores and pixel ratio before the first draw
-    this.widget.set_pixel_ratio(this.surface.pixelRatio);
-    this.lazy.watch(); // the first drawing is of the charts on screen
-    this.paramsDirty = false;
-    // The first drawing is of what the first screen shows: the best angle and the charts
-    // that need the x_as(θ0) sweep come after it is painted (or after a second, unpainted).
-    this.deferred = true;
-    this.root.dataset.deferred = "";
-    this.widget.defer();
-    // The first set() computes and draws nothing; each chart on screen is then drawn in a
-    // task of its own, the trajectory first with the readouts, and `ready` comes with it.
-    const onScreen = this.charts.filter((c) => this.lazy.seen.get(c)).sort((a, b) => (b === "trajectory") - (a === "trajectory"));
-    for (const c of onScreen) this.lazy.hide(c);
-    const show = this.compute(true);
-    if (!show) this.root.dataset.state = "error";
-    else {
-      // The first chart, then the readouts, in one task (one paint): the canvases draw on a
-      // layout the readouts have not changed yet (a canvas font reads the styles).
-      let shown = false;
-      for (const c of onScreen) {
-        await nextTask();
-        if (this.destroyed) return;
-        if (!this.widget) break; // the wasm restarts (after-trap.js draws again)
-        this.firstDraw(c);
-        if (!shown) {
-          shown = true;
-          show();
-          this.readyResolve(true);
-        }
-      }
-      if (!shown) show();
-    }
-    this.readyResolve(Boolean(this.result));
-    this.starting = false;
-    if (this.missed !== undefined) this.frame(this.missed); // a change or a resize while starting
-    requestAnimationFrame(() => this.scope.later(() => this.settle(), 0));
-    this.scope.later(() => this.settle(), 1000);
-  }
-
-  /** The first drawing of chart `c`, on screen (start()): what lazy.js would draw, an error said. */
-  firstDraw(c) {
-    try {
-      this.widget.set_visible(c, this.lazy.seen.get(c) !== false);
-    } catch (e) {
-      this.reportCalcError(e);
-    }
+  /** The wasm, then the first drawing (start.js). */
+  start() {
+    return startWidget(this);
   }
 
   /**
